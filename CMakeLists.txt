@@ -1,0 +1,27 @@
+# Valsalva: immersed-boundary finite-element model of the aortic root on deal.II.
+# One shared library (libvalsalva) and thin executables; tests and benches link the library.
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+deal_ii_initialize_cached_variables()
+project(valsalva CXX)
+
+foreach(_feature MPI P4EST TRILINOS)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR "Valsalva needs deal.II configured with ${_feature}.")
+  endif()
+endforeach()
+
+file(GLOB_RECURSE VALSALVA_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+add_library(valsalva SHARED ${VALSALVA_SOURCES})
+target_include_directories(valsalva PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_compile_definitions(valsalva PUBLIC VALSALVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+deal_ii_setup_target(valsalva)
+
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

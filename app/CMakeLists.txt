@@ -1,0 +1,4 @@
+add_executable(valsalva_app valsalva.cc)
+set_target_properties(valsalva_app PROPERTIES OUTPUT_NAME valsalva)
+target_link_libraries(valsalva_app valsalva)
+deal_ii_setup_target(valsalva_app)

@@ -1,0 +1,37 @@
+#pragma once
+/**
+ * The Eulerian mesh of a scene: a deal.II generator (any GridGenerator function, by name
+ * and argument string) or a mesh file (Gmsh .msh, VTK .vtk, UCD .ucd/.inp), with its
+ * boundary ids, scaled and globally refined as the scene says.
+ */
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/grid/tria.h>
+
+#include <set>
+#include <string>
+
+namespace valsalva::fluid
+{
+  struct MeshParameters
+  {
+    std::string  source = "generator"; ///< "generator" or "file"
+    std::string  generator_name;
+    std::string  generator_arguments;
+    std::string  file_name;
+    double       scale              = 1.0;
+    unsigned int global_refinements = 0;
+    std::string  path = "Mesh"; ///< subsection path, for error messages
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    /// Reads and validates; @p path is the subsection path used in error messages.
+    void parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
+  };
+
+  /// Fills the empty @p tria (serial or distributed) as @p parameters say.
+  template <int dim>
+  void create_mesh(dealii::Triangulation<dim> &tria, const MeshParameters &parameters);
+
+  /// All boundary ids of the (possibly distributed) mesh, on every rank.
+  template <int dim>
+  std::set<dealii::types::boundary_id> collect_boundary_ids(const dealii::Triangulation<dim> &tria);
+} // namespace valsalva::fluid

@@ -1,0 +1,171 @@
+#pragma once
+/**
+ * Incompressible Navier-Stokes (or Stokes) flow of a Newtonian fluid on a distributed, adaptively
+ * refined hex mesh, discretised with Taylor-Hood elements Q(k+1)/Q(k):
+ *
+ *   rho (du/dt + (u.grad)u) - mu laplace u + grad p = f,   div u = 0,
+ *
+ * in CGS units. The convective term is written in skew-symmetric form,
+ * (w.grad)u + (div w) u / 2, so that the discrete convection does no work.
+ * Unsteady flow: BDF2 (BDF1 on the first step) with the convecting velocity extrapolated,
+ * w = 2 u^n - u^{n-1}, which gives one linear Oseen system per step. Steady flow: Newton or
+ * Picard iteration. Every linear system is solved by GMRES with a block-triangular
+ * preconditioner: one AMG cycle for the velocity block and the Cahouet-Chabard approximation
+ * S^{-1} = (mu + gamma) M_p^{-1} + (alpha rho / dt) L_p^{-1} of the Schur complement, so that
+ * iteration counts stay bounded as h and dt shrink.
+ */
+#include <valsalva/fluid/boundary_conditions.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_block_sparse_matrix.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_precondition.h>
+
+#include <memory>
+
+namespace valsalva::fluid
+{
+  using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
+  using BlockMatrix = dealii::TrilinosWrappers::BlockSparseMatrix;
+
+  struct FluidParameters
+  {
+    bool         stokes          = false; ///< Model = stokes: no convection
+    double       density         = 1.0;   ///< g/cm^3
+    double       viscosity       = 0.04;  ///< poise
+    unsigned int velocity_degree = 2;
+    double       grad_div        = 0.0;   ///< grad-div stabilisation gamma, poise
+    std::string  initial_velocity;        ///< expression, cm/s
+    std::string  body_force;              ///< expression, dyn/cm^3
+
+    double       linear_tolerance       = 1e-8; ///< relative to the right-hand side
+    unsigned int linear_max_iterations  = 1000;
+    unsigned int preconditioner_refresh = 1; ///< rebuild AMG every this many solves
+    std::string  velocity_solver        = "automatic"; ///< automatic | amg | direct
+
+    bool         newton                = true; ///< steady: Newton, else Picard
+    double       nonlinear_tolerance   = 1e-10; ///< steady: relative nonlinear residual
+    unsigned int nonlinear_max_iterations = 50;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  struct LinearSolveInfo
+  {
+    unsigned int iterations = 0;
+    double       residual   = 0;
+  };
+
+  struct SteadySolveInfo
+  {
+    unsigned int nonlinear_iterations = 0;
+    unsigned int linear_iterations    = 0; ///< total
+    double       residual             = 0; ///< final |b - A(u) u| / |b| on unconstrained rows
+    bool         converged            = false;
+  };
+
+  class VelocityBlockPreconditioner;
+
+  template <int dim>
+  class NavierStokes
+  {
+  public:
+    ~NavierStokes();
+    NavierStokes(const FluidParameters                           &parameters,
+                 BoundaryConditions<dim>                         &boundary_conditions,
+                 dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
+    /// Distributes DoFs and allocates matrices and vectors; call after each mesh change.
+    void setup_dofs();
+    /// u = the initial velocity expression at @p time, p = 0; history reset (next step is BDF1).
+    void set_initial_condition(const double time);
+
+    /// One BDF2 step from the current time to @p new_time.
+    LinearSolveInfo advance(const double new_time);
+    /// Solves the steady problem at @p time, starting from the current solution.
+    SteadySolveInfo solve_steady(const double time);
+
+    /// Refines/coarsens where the caller set flags on the triangulation, transferring the solution.
+    void execute_refinement();
+
+    /// An extra momentum right-hand side (dyn, in the velocity test space) added at each solve;
+    /// this is where other effects (the immersed coupling) push on the fluid.
+    dealii::TrilinosWrappers::MPI::Vector &external_force();
+
+    /// Force on the fluid's boundary @p id exerted by the fluid (dyn, or dyn/cm in 2D), from the
+    /// residual of the momentum equation tested with a lifted unit vector (volume form).
+    dealii::Tensor<1, dim> boundary_force(const dealii::types::boundary_id id) const;
+
+    const dealii::DoFHandler<dim> &dof_handler() const { return dof_handler_; }
+    const dealii::FESystem<dim>   &fe() const { return fe_; }
+    const dealii::Mapping<dim>    &mapping() const { return *mapping_; }
+    /// The current solution (u, p), with ghost entries.
+    const BlockVector &solution() const { return solution_; }
+    double             time() const { return time_; }
+    double             time_step() const { return dt_; }
+    void               set_time_step(const double dt) { dt_ = dt; }
+    const FluidParameters &parameters() const { return parameters_; }
+    dealii::types::global_dof_index n_velocity_dofs() const { return n_u_; }
+    dealii::types::global_dof_index n_pressure_dofs() const { return n_p_; }
+    MPI_Comm communicator() const { return triangulation_.get_communicator(); }
+
+  private:
+    enum class Linearization
+    {
+      none,   ///< Stokes
+      oseen,  ///< convecting velocity given (BDF extrapolation or Picard)
+      newton
+    };
+
+    void make_constraints(const double time);
+    void assemble_system(const BlockVector &convecting, const Linearization linearization);
+    void assemble_pressure_operators();
+    /// Solves the assembled system; @p constraints are then applied to the solution.
+    LinearSolveInfo solve_linear(BlockVector &solution_owned, const dealii::AffineConstraints<double> &constraints);
+    /// Removes the mean of the pressure when it is only defined up to a constant.
+    void normalize_pressure(BlockVector &owned) const;
+
+    const FluidParameters                            &parameters_;
+    BoundaryConditions<dim>                          &boundary_conditions_;
+    dealii::parallel::distributed::Triangulation<dim> &triangulation_;
+    const dealii::FESystem<dim>                       fe_;
+    std::unique_ptr<dealii::MappingQ<dim>>            mapping_;
+    dealii::DoFHandler<dim>                           dof_handler_;
+
+    std::vector<dealii::IndexSet>     owned_partitioning_;
+    std::vector<dealii::IndexSet>     relevant_partitioning_;
+    dealii::IndexSet                  relevant_dofs_;
+    dealii::types::global_dof_index   n_u_ = 0, n_p_ = 0;
+    dealii::AffineConstraints<double> hanging_node_constraints_;
+    dealii::AffineConstraints<double> constraints_;
+    bool                              pressure_defined_up_to_constant_ = false;
+
+    BlockMatrix system_matrix_;
+    BlockMatrix pressure_mass_;
+    BlockMatrix pressure_laplace_;
+    BlockVector system_rhs_;
+    BlockVector solution_, old_solution_, older_solution_; // ghosted
+    dealii::TrilinosWrappers::MPI::Vector external_force_;
+
+    std::shared_ptr<dealii::FunctionParser<dim>> body_force_;
+    std::unique_ptr<VelocityBlockPreconditioner>                  velocity_preconditioner_;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG>    pressure_laplace_amg_;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionJacobi> pressure_mass_jacobi_;
+    unsigned int solves_since_preconditioner_ = 0;
+    bool         pressure_operators_valid_    = false;
+
+    double       time_          = 0;
+    double       dt_            = 0;
+    unsigned int history_steps_ = 0; ///< how many old solutions are valid (0, 1, 2)
+    /// BDF coefficients of the last system: du/dt ~ (a0 u - rhs_history) / dt.
+    double bdf_alpha0_ = 0;
+    bool   steady_     = false;
+  };
+} // namespace valsalva::fluid

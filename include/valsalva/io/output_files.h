@@ -1,0 +1,62 @@
+#pragma once
+/**
+ * Result files written as a run goes, so that a run that stops early loses nothing:
+ * a CSV time series flushed after every row, a ParaView .pvd collection rewritten after every
+ * field output, and a small JSON summary. Only rank 0 writes.
+ */
+#include <deal.II/base/mpi.h>
+
+#include <fstream>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace valsalva::io
+{
+  class TimeSeriesWriter
+  {
+  public:
+    TimeSeriesWriter(const std::string &filename, const std::vector<std::string> &columns, MPI_Comm comm);
+    void write_row(const std::vector<double> &values);
+    const std::vector<std::string> &columns() const { return columns_; }
+
+  private:
+    std::vector<std::string> columns_;
+    std::ofstream            out_;
+    bool                     writer_;
+  };
+
+  /// A ParaView collection: time -> piece file (.pvtu), rewritten whole after each addition.
+  class PvdRecord
+  {
+  public:
+    PvdRecord(const std::string &filename, MPI_Comm comm);
+    void add(const double time, const std::string &piece_filename);
+
+  private:
+    std::string                                 filename_;
+    std::vector<std::pair<double, std::string>> entries_;
+    bool                                        writer_;
+  };
+
+  /// A flat-or-nested JSON object built from key/value pairs; values are JSON text.
+  class JsonObject
+  {
+  public:
+    JsonObject &set(const std::string &key, const double value);
+    JsonObject &set(const std::string &key, const long long value);
+    JsonObject &set(const std::string &key, const std::string &value);
+    JsonObject &set(const std::string &key, const JsonObject &value);
+    JsonObject &set(const std::string &key, const std::vector<std::string> &values);
+    std::string str(const unsigned int indent = 0) const;
+    /// Writes the object to @p filename on rank 0 of @p comm (atomically: temp file + rename).
+    void write(const std::string &filename, MPI_Comm comm) const;
+
+  private:
+    std::vector<std::pair<std::string, std::string>> entries_;
+  };
+
+  /// Creates @p directory (and parents) on rank 0; throws with the path if it cannot.
+  void create_directory(const std::string &directory, MPI_Comm comm);
+} // namespace valsalva::io

@@ -1,0 +1,69 @@
+#pragma once
+/**
+ * The run of a fluid scene: builds the mesh, the boundary conditions and the Navier-Stokes
+ * solver from the scene, then steps in time (or solves the steady problem), writing
+ * timeseries.csv every step, fluid fields every N steps, progress lines with ETA, and
+ * summary.json at the end (also when the run fails, with the error).
+ */
+#include <valsalva/fluid/adaptive_refinement.h>
+#include <valsalva/fluid/mesh.h>
+#include <valsalva/fluid/navier_stokes.h>
+#include <valsalva/scene/fluid_diagnostics.h>
+#include <valsalva/scene/scene.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+
+#include <memory>
+
+namespace valsalva
+{
+  /// What a dry run reports: the effects and the size of what would be built.
+  struct BuildReport
+  {
+    std::vector<std::string>           effects;
+    dealii::types::global_cell_index   n_cells = 0;
+    dealii::types::global_dof_index    n_velocity_dofs = 0, n_pressure_dofs = 0;
+    unsigned int                       n_ranks = 1;
+  };
+
+  template <int dim>
+  class FluidSimulation
+  {
+  public:
+    /// Reads every fluid entry of @p scene, builds the mesh and the solver (no time stepping).
+    FluidSimulation(Scene &scene, MPI_Comm comm, std::ostream &log);
+
+    BuildReport report() const;
+    /// Runs the scene to its end time (or the steady solution); returns the summary path.
+    std::string run();
+
+  private:
+    void        refine_initial_regions();
+    void        write_fields(const unsigned int step);
+    void        write_summary(const std::string &status, const std::string &error) const;
+
+    Scene                                       &scene_;
+    const SceneParameters                       &scene_parameters_;
+    MPI_Comm                                     comm_;
+    dealii::ConditionalOStream                   log_;
+    fluid::FluidParameters                       fluid_parameters_;
+    fluid::MeshParameters                        mesh_parameters_;
+    fluid::BoundaryConditions<dim>               boundary_conditions_;
+    fluid::RefinementParameters<dim>             refinement_parameters_;
+    DiagnosticsParameters<dim>                   diagnostics_parameters_;
+    dealii::parallel::distributed::Triangulation<dim> triangulation_;
+    std::unique_ptr<fluid::NavierStokes<dim>>    solver_;
+    std::unique_ptr<FluidMeasurements<dim>>      measurements_;
+    mutable dealii::TimerOutput                  timer_;
+
+    // Results gathered for the summary.
+    unsigned int        steps_taken_ = 0;
+    unsigned int        total_linear_iterations_ = 0;
+    double              wall_time_ = 0;
+    std::vector<double> times_, drag_, lift_;
+    std::vector<double> last_coefficients_;
+    std::vector<std::pair<double, std::string>> pvd_entries_;
+  };
+} // namespace valsalva

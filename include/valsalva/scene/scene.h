@@ -1,0 +1,67 @@
+#pragma once
+/**
+ * A scene: one .prm file that says which effects a run has and how each is set up.
+ * The file is read in two passes: the first learns which boundary ids have conditions (so
+ * that their subsections can be declared), the second reads everything strictly, so that
+ * any misspelled or unknown entry is an error that names the line and the entry.
+ */
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/types.h>
+
+#include <iosfwd>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace valsalva
+{
+  /// Effects a scene can switch on. Only those named in "Scene/Effects" are built.
+  const std::vector<std::string> &known_effects();
+  /// Effects that this version of Valsalva can run.
+  const std::vector<std::string> &available_effects();
+
+  struct SceneParameters
+  {
+    unsigned int          dimension = 2;
+    std::set<std::string> effects;
+    std::string           output_directory;
+    std::string           description;
+
+    bool         steady     = false;
+    double       time_step  = 0;
+    double       start_time = 0;
+    double       end_time   = 0;
+
+    unsigned int field_output_interval = 0;
+    unsigned int progress_interval     = 10;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+    bool        has(const std::string &effect) const { return effects.count(effect) == 1; }
+  };
+
+  class Scene
+  {
+  public:
+    /// The default scene (every entry at its default), for --print-parameters.
+    Scene();
+    /// Reads and validates @p filename; throws with a message naming file, line and entry.
+    explicit Scene(const std::string &filename);
+
+    /// Declares every entry of every effect (boundary subsections for @p boundary_ids).
+    static void declare_parameters(dealii::ParameterHandler                      &prm,
+                                   const std::vector<dealii::types::boundary_id> &boundary_ids);
+
+    dealii::ParameterHandler &prm() { return *prm_; }
+    const SceneParameters    &parameters() const { return parameters_; }
+    const std::string        &filename() const { return filename_; }
+    /// The complete documented parameter file with this scene's values.
+    void print_parameters(std::ostream &out) const;
+
+  private:
+    std::string                               filename_;
+    std::unique_ptr<dealii::ParameterHandler> prm_;
+    SceneParameters                           parameters_;
+  };
+} // namespace valsalva

@@ -1,0 +1,159 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
+#include <valsalva/fluid/mesh.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/tria_base.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <fstream>
+
+namespace valsalva::fluid
+{
+  using namespace dealii;
+
+  void MeshParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry("Source",
+                      "generator",
+                      Patterns::Selection("generator|file"),
+                      "Where the mesh comes from: a deal.II GridGenerator function, or a file.");
+    prm.declare_entry("Generator",
+                      "hyper_cube",
+                      Patterns::Anything(),
+                      "Name of a deal.II GridGenerator function, e.g. hyper_rectangle, "
+                      "subdivided_hyper_rectangle, channel_with_cylinder, cylinder, hyper_ball.");
+    prm.declare_entry("Generator arguments",
+                      "0 : 1 : true",
+                      Patterns::Anything(),
+                      "All arguments of the generator function, as deal.II's "
+                      "generate_from_name_and_arguments() expects them: ':' between arguments, "
+                      "',' between the coordinates of a point. Use colorize = true to get "
+                      "distinct boundary ids. Lengths in cm.");
+    prm.declare_entry("File",
+                      "",
+                      Patterns::Anything(),
+                      "Mesh file for Source = file: Gmsh (.msh), VTK (.vtk) or UCD (.ucd, .inp), "
+                      "with boundary ids; relative to the directory the program runs in.");
+    prm.declare_entry("Scale",
+                      "1",
+                      Patterns::Double(0),
+                      "Factor applied to all coordinates after reading (e.g. 0.1 for a mesh in mm).");
+    prm.declare_entry("Global refinements",
+                      "0",
+                      Patterns::Integer(0, 20),
+                      "Number of uniform refinements of the coarse mesh.");
+  }
+
+  void MeshParameters::parse_parameters(ParameterHandler &prm, const std::string &path)
+  {
+    this->path          = path;
+    source              = prm.get("Source");
+    generator_name      = prm.get("Generator");
+    generator_arguments = prm.get("Generator arguments");
+    file_name           = prm.get("File");
+    scale               = prm.get_double("Scale");
+    global_refinements  = prm.get_integer("Global refinements");
+    check_positive(path + "/Scale", scale);
+    if (source == "file")
+      check_readable_file(path + "/File", file_name);
+  }
+
+  namespace
+  {
+    std::string extension_of(const std::string &file_name)
+    {
+      const auto dot = file_name.rfind('.');
+      return dot == std::string::npos ? "" : file_name.substr(dot + 1);
+    }
+  } // namespace
+
+  template <int dim>
+  void create_mesh(Triangulation<dim> &tria, const MeshParameters &parameters)
+  {
+    if (parameters.source == "generator")
+      {
+        try
+          {
+            GridGenerator::generate_from_name_and_arguments(tria,
+                                                            parameters.generator_name,
+                                                            parameters.generator_arguments);
+          }
+        catch (ExceptionBase &e)
+          {
+            std::ostringstream reason;
+            e.print_info(reason);
+            AssertThrow(false,
+                        ExcInvalidEntry(parameters.path + "/Generator, " + parameters.path + "/Generator arguments",
+                                        parameters.generator_name + "(" +
+                                          parameters.generator_arguments + ")",
+                                        "deal.II could not build this mesh in " +
+                                          std::to_string(dim) + "d: " + reason.str()));
+          }
+      }
+    else
+      {
+        const std::string extension = extension_of(parameters.file_name);
+        GridIn<dim>       grid_in(tria);
+        std::ifstream     in(parameters.file_name);
+        AssertThrow(in.good(), ExcMissingFile(parameters.path + "/File", parameters.file_name));
+        try
+          {
+            if (extension == "msh")
+              grid_in.read_msh(in);
+            else if (extension == "vtk")
+              grid_in.read_vtk(in);
+            else if (extension == "ucd" || extension == "inp")
+              grid_in.read_ucd(in);
+            else
+              AssertThrow(false,
+                          ExcInvalidEntry(parameters.path + "/File",
+                                          parameters.file_name,
+                                          "the file must end in .msh (Gmsh), .vtk or .ucd/.inp"));
+          }
+        catch (ExcInvalidEntry &)
+          {
+            throw;
+          }
+        catch (ExceptionBase &e)
+          {
+            std::ostringstream reason;
+            e.print_info(reason);
+            AssertThrow(false,
+                        ExcInvalidEntry(parameters.path + "/File",
+                                        parameters.file_name,
+                                        "deal.II could not read it as a " + std::to_string(dim) +
+                                          "d mesh: " + reason.str()));
+          }
+      }
+    if (parameters.scale != 1.0)
+      GridTools::scale(parameters.scale, tria);
+    tria.refine_global(parameters.global_refinements);
+  }
+
+  template <int dim>
+  std::set<types::boundary_id> collect_boundary_ids(const Triangulation<dim> &tria)
+  {
+    std::set<types::boundary_id> ids;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary())
+            ids.insert(face->boundary_id());
+    const MPI_Comm comm = tria.get_communicator();
+    if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      {
+        std::vector<types::boundary_id> local(ids.begin(), ids.end());
+        for (const auto &rank_ids : Utilities::MPI::all_gather(comm, local))
+          ids.insert(rank_ids.begin(), rank_ids.end());
+      }
+    return ids;
+  }
+
+  template void create_mesh<2>(Triangulation<2> &, const MeshParameters &);
+  template void create_mesh<3>(Triangulation<3> &, const MeshParameters &);
+  template std::set<types::boundary_id> collect_boundary_ids<2>(const Triangulation<2> &);
+  template std::set<types::boundary_id> collect_boundary_ids<3>(const Triangulation<3> &);
+} // namespace valsalva::fluid

@@ -1,0 +1,815 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
+#include <valsalva/fluid/navier_stokes.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <iomanip>
+#include <sstream>
+
+namespace valsalva::fluid
+{
+  using namespace dealii;
+
+  void FluidParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluid");
+    prm.declare_entry("Model",
+                      "navier-stokes",
+                      Patterns::Selection("navier-stokes|stokes"),
+                      "navier-stokes, or stokes (no convection).");
+    prm.declare_entry("Density", "1", Patterns::Double(0), "Mass density rho in g/cm^3 (blood: 1).");
+    prm.declare_entry("Viscosity", "0.04", Patterns::Double(0), "Dynamic viscosity mu in poise (blood: 0.04 = 4 cP).");
+    prm.declare_entry("Velocity degree",
+                      "2",
+                      Patterns::Integer(2, 5),
+                      "Degree k+1 of the Taylor-Hood velocity Q(k+1); the pressure is Q(k).");
+    prm.declare_entry("Grad-div stabilization",
+                      "0",
+                      Patterns::Double(0),
+                      "gamma (poise) of the term gamma (div u, div v); 0 switches it off.");
+    prm.declare_entry("Initial velocity",
+                      "0; 0; 0",
+                      Patterns::Anything(),
+                      "Initial velocity in cm/s, one expression per component (the first dim are "
+                      "used), in x, y, z, t.");
+    prm.declare_entry("Body force",
+                      "0; 0; 0",
+                      Patterns::Anything(),
+                      "Body force density in dyn/cm^3, one expression per component (the first dim "
+                      "are used), in x, y, z, t.");
+    prm.enter_subsection("Linear solver");
+    prm.declare_entry("Tolerance", "1e-8", Patterns::Double(0, 1), "GMRES tolerance relative to the right-hand side.");
+    prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "GMRES iteration limit; more is a diverged solve.");
+    prm.declare_entry("Velocity block solver",
+                      "automatic",
+                      Patterns::Selection("automatic|amg|direct"),
+                      "Inside the block preconditioner: amg (one AMG cycle, scalable), direct "
+                      "(sparse LU of the velocity block, robust but costly in 3d), or automatic "
+                      "(direct for steady 2d solves, amg otherwise).");
+    prm.declare_entry("Preconditioner refresh interval",
+                      "1",
+                      Patterns::Integer(1),
+                      "Rebuild the velocity AMG every this many linear solves (the matrix changes "
+                      "with the convecting velocity; reuse trades iterations for set-up time).");
+    prm.leave_subsection();
+    prm.enter_subsection("Nonlinear solver");
+    prm.declare_entry("Method", "newton", Patterns::Selection("newton|picard"), "Steady Navier-Stokes iteration.");
+    prm.declare_entry("Tolerance", "1e-10", Patterns::Double(0, 1), "Stop when the nonlinear residual |b - A(u) u| <= tolerance |b| (l2 norms over unconstrained DoFs).");
+    prm.declare_entry("Maximum iterations", "50", Patterns::Integer(1), "Steady iteration limit.");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  void FluidParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluid");
+    stokes           = prm.get("Model") == "stokes";
+    density          = prm.get_double("Density");
+    viscosity        = prm.get_double("Viscosity");
+    velocity_degree  = prm.get_integer("Velocity degree");
+    grad_div         = prm.get_double("Grad-div stabilization");
+    initial_velocity = prm.get("Initial velocity");
+    body_force       = prm.get("Body force");
+    check_positive("Fluid/Density", density);
+    check_positive("Fluid/Viscosity", viscosity);
+    prm.enter_subsection("Linear solver");
+    linear_tolerance       = prm.get_double("Tolerance");
+    linear_max_iterations  = prm.get_integer("Maximum iterations");
+    preconditioner_refresh = prm.get_integer("Preconditioner refresh interval");
+    velocity_solver        = prm.get("Velocity block solver");
+    prm.leave_subsection();
+    prm.enter_subsection("Nonlinear solver");
+    newton                   = prm.get("Method") == "newton";
+    nonlinear_tolerance      = prm.get_double("Tolerance");
+    nonlinear_max_iterations = prm.get_integer("Maximum iterations");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  namespace
+  {
+    /// The first @p dim of the ';'-separated expressions, for a dim-component function.
+    std::string first_components(const std::string &expression, const unsigned int dim)
+    {
+      auto pieces = Utilities::split_string_list(expression, ';');
+      if (pieces.size() > dim)
+        pieces.resize(dim);
+      return join(pieces, ";");
+    }
+
+  } // namespace
+
+  /**
+   * The approximate inverse of the velocity block A: one AMG V-cycle (scalable; the choice for
+   * unsteady flow, where the mass term makes A easy), or a sparse LU factorisation (exact; for
+   * steady 2d problems, where grad-div stabilisation makes A hard for AMG).
+   */
+  class VelocityBlockPreconditioner
+  {
+  public:
+    void initialize_amg(const TrilinosWrappers::SparseMatrix &A, const std::vector<std::vector<bool>> &constant_modes)
+    {
+      TrilinosWrappers::PreconditionAMG::AdditionalData data;
+      data.constant_modes        = constant_modes;
+      data.elliptic              = true;
+      data.higher_order_elements = true;
+      data.smoother_sweeps       = 2;
+      data.aggregation_threshold = 0.02;
+      amg_                       = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      amg_->initialize(A, data);
+    }
+
+    void initialize_direct(const TrilinosWrappers::SparseMatrix &A)
+    {
+      control_ = std::make_unique<SolverControl>(1, 0);
+      direct_  = std::make_unique<TrilinosWrappers::SolverDirect>(*control_);
+      direct_->initialize(A);
+    }
+
+    void vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
+    {
+      if (amg_)
+        amg_->vmult(dst, src);
+      else
+        direct_->solve(dst, src);
+    }
+
+  private:
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg_;
+    std::unique_ptr<SolverControl>                     control_;
+    std::unique_ptr<TrilinosWrappers::SolverDirect>    direct_;
+  };
+
+  namespace
+  {
+    /**
+     * P^{-1} for P = [A B^T; 0 -S]: x_p = -S^{-1} r_p, x_u = A^{-1} (r_u - B^T x_p), with
+     * S^{-1} ~ viscosity M_p^{-1} + mass_factor L_p^{-1} (Cahouet-Chabard).
+     */
+    class BlockSchurPreconditioner : public Subscriptor
+    {
+    public:
+      BlockSchurPreconditioner(const BlockMatrix                           &system,
+                               const VelocityBlockPreconditioner           &velocity,
+                               const TrilinosWrappers::PreconditionJacobi  &pressure_mass,
+                               const TrilinosWrappers::PreconditionAMG     *pressure_laplace,
+                               const double                                 viscosity,
+                               const double                                 mass_factor)
+        : system(system)
+        , velocity(velocity)
+        , pressure_mass(pressure_mass)
+        , pressure_laplace(pressure_laplace)
+        , viscosity(viscosity)
+        , mass_factor(mass_factor)
+      {}
+
+      void vmult(BlockVector &dst, const BlockVector &src) const
+      {
+        TrilinosWrappers::MPI::Vector &xp = dst.block(1);
+        pressure_mass.vmult(xp, src.block(1));
+        xp *= -viscosity;
+        if (pressure_laplace != nullptr && mass_factor != 0)
+          {
+            tmp_p.reinit(src.block(1), true);
+            pressure_laplace->vmult(tmp_p, src.block(1));
+            xp.add(-mass_factor, tmp_p);
+          }
+        tmp_u.reinit(src.block(0), true);
+        system.block(0, 1).vmult(tmp_u, xp);
+        tmp_u.sadd(-1.0, 1.0, src.block(0));
+        velocity.vmult(dst.block(0), tmp_u);
+      }
+
+    private:
+      const BlockMatrix                          &system;
+      const VelocityBlockPreconditioner          &velocity;
+      const TrilinosWrappers::PreconditionJacobi &pressure_mass;
+      const TrilinosWrappers::PreconditionAMG    *pressure_laplace;
+      const double                                viscosity, mass_factor;
+      mutable TrilinosWrappers::MPI::Vector       tmp_u, tmp_p;
+    };
+  } // namespace
+
+  template <int dim>
+  NavierStokes<dim>::NavierStokes(const FluidParameters                     &parameters,
+                                  BoundaryConditions<dim>                   &boundary_conditions,
+                                  parallel::distributed::Triangulation<dim> &triangulation)
+    : parameters_(parameters)
+    , boundary_conditions_(boundary_conditions)
+    , triangulation_(triangulation)
+    , fe_(FE_Q<dim>(parameters.velocity_degree), dim, FE_Q<dim>(parameters.velocity_degree - 1), 1)
+    , mapping_(std::make_unique<MappingQ<dim>>(parameters.velocity_degree))
+    , dof_handler_(triangulation)
+  {
+    body_force_ = make_expression<dim>("Fluid/Body force", first_components(parameters.body_force, dim), dim);
+    pressure_defined_up_to_constant_ = boundary_conditions_.traction_ids().empty();
+  }
+
+  template <int dim>
+  NavierStokes<dim>::~NavierStokes() = default;
+
+  template <int dim>
+  void NavierStokes<dim>::setup_dofs()
+  {
+    dof_handler_.distribute_dofs(fe_);
+    std::vector<unsigned int> block_of_component(dim + 1, 0);
+    block_of_component[dim] = 1;
+    DoFRenumbering::component_wise(dof_handler_, block_of_component);
+    const auto dofs_per_block = DoFTools::count_dofs_per_fe_block(dof_handler_, block_of_component);
+    n_u_                      = dofs_per_block[0];
+    n_p_                      = dofs_per_block[1];
+
+    const IndexSet &owned = dof_handler_.locally_owned_dofs();
+    relevant_dofs_        = DoFTools::extract_locally_relevant_dofs(dof_handler_);
+    owned_partitioning_   = {owned.get_view(0, n_u_), owned.get_view(n_u_, n_u_ + n_p_)};
+    relevant_partitioning_ = {relevant_dofs_.get_view(0, n_u_), relevant_dofs_.get_view(n_u_, n_u_ + n_p_)};
+
+    hanging_node_constraints_.clear();
+    hanging_node_constraints_.reinit(relevant_dofs_);
+    DoFTools::make_hanging_node_constraints(dof_handler_, hanging_node_constraints_);
+    hanging_node_constraints_.close();
+    make_constraints(time_);
+
+    const MPI_Comm comm = communicator();
+    // Velocity components couple only through grad-div or the Newton term.
+    const bool components_couple = parameters_.grad_div > 0 || (!parameters_.stokes && parameters_.newton);
+    {
+      Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+      for (unsigned int c = 0; c <= dim; ++c)
+        for (unsigned int d = 0; d <= dim; ++d)
+          coupling[c][d] = (c == dim && d == dim) ? DoFTools::none :
+                           (c == dim || d == dim || c == d || components_couple) ? DoFTools::always :
+                                                                                  DoFTools::none;
+      BlockDynamicSparsityPattern dsp(relevant_partitioning_);
+      // Dirichlet values change in time: build the pattern with hanging nodes only, so that
+      // it stays valid when the boundary constraints are rebuilt.
+      DoFTools::make_sparsity_pattern(dof_handler_, coupling, dsp, hanging_node_constraints_, false);
+      SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant_dofs_);
+      system_matrix_.clear();
+      system_matrix_.reinit(owned_partitioning_, dsp, comm);
+    }
+    {
+      Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+      for (unsigned int c = 0; c <= dim; ++c)
+        for (unsigned int d = 0; d <= dim; ++d)
+          coupling[c][d] = (c == dim && d == dim) ? DoFTools::always : DoFTools::none;
+      BlockDynamicSparsityPattern dsp(relevant_partitioning_);
+      DoFTools::make_sparsity_pattern(dof_handler_, coupling, dsp, hanging_node_constraints_, false);
+      SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant_dofs_);
+      pressure_mass_.clear();
+      pressure_mass_.reinit(owned_partitioning_, dsp, comm);
+      pressure_laplace_.clear();
+      pressure_laplace_.reinit(owned_partitioning_, dsp, comm);
+    }
+    system_rhs_.reinit(owned_partitioning_, comm);
+    solution_.reinit(owned_partitioning_, relevant_partitioning_, comm);
+    old_solution_.reinit(owned_partitioning_, relevant_partitioning_, comm);
+    older_solution_.reinit(owned_partitioning_, relevant_partitioning_, comm);
+    external_force_.reinit(owned_partitioning_[0], comm);
+    velocity_preconditioner_.reset();
+    pressure_operators_valid_ = false;
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::make_constraints(const double time)
+  {
+    boundary_conditions_.set_time(time);
+    constraints_.clear();
+    constraints_.reinit(relevant_dofs_);
+    constraints_.merge(hanging_node_constraints_);
+    const FEValuesExtractors::Vector velocities(0);
+    std::map<types::boundary_id, const Function<dim> *> velocity_functions;
+    for (const auto &[id, bc] : boundary_conditions_.conditions())
+      if (bc.is_dirichlet())
+        velocity_functions[id] = bc.velocity.get();
+    // Later conditions win at shared vertices; the order of the map is by boundary id.
+    for (const auto &[id, function] : velocity_functions)
+      VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, *function, constraints_,
+                                               fe_.component_mask(velocities));
+    constraints_.close();
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::set_initial_condition(const double time)
+  {
+    time_ = time;
+    const auto initial = make_expression<dim>("Fluid/Initial velocity",
+                                              first_components(parameters_.initial_velocity, dim) + ";0",
+                                              dim + 1);
+    initial->set_time(time);
+    BlockVector owned(owned_partitioning_, communicator());
+    VectorTools::interpolate(*mapping_, dof_handler_, *initial, owned);
+    make_constraints(time);
+    constraints_.distribute(owned);
+    solution_       = owned;
+    old_solution_   = owned;
+    older_solution_ = owned;
+    history_steps_  = 0;
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::assemble_pressure_operators()
+  {
+    // L_p gets p = 0 where the pressure level is set by a traction condition.
+    AffineConstraints<double> laplace_constraints(relevant_dofs_);
+    laplace_constraints.merge(hanging_node_constraints_);
+    const FEValuesExtractors::Scalar pressure(dim);
+    for (const auto id : boundary_conditions_.traction_ids())
+      VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, Functions::ZeroFunction<dim>(dim + 1),
+                                               laplace_constraints, fe_.component_mask(pressure));
+    laplace_constraints.close();
+
+    pressure_mass_    = 0;
+    pressure_laplace_ = 0;
+    const QGauss<dim> quadrature(parameters_.velocity_degree + 1);
+    FEValues<dim>     fe_values(*mapping_, fe_, quadrature, update_values | update_gradients | update_JxW_values);
+    const unsigned int n = fe_.n_dofs_per_cell();
+    FullMatrix<double> mass(n, n), laplace(n, n);
+    std::vector<types::global_dof_index> dofs(n);
+    std::vector<double>                  phi(n);
+    std::vector<Tensor<1, dim>>          grad_phi(n);
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          mass    = 0;
+          laplace = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              for (unsigned int k = 0; k < n; ++k)
+                {
+                  phi[k]      = fe_values[pressure].value(k, q);
+                  grad_phi[k] = fe_values[pressure].gradient(k, q);
+                }
+              for (unsigned int i = 0; i < n; ++i)
+                if (fe_.system_to_component_index(i).first == dim)
+                  for (unsigned int j = 0; j < n; ++j)
+                    if (fe_.system_to_component_index(j).first == dim)
+                      {
+                        mass(i, j) += phi[i] * phi[j] * fe_values.JxW(q);
+                        laplace(i, j) += grad_phi[i] * grad_phi[j] * fe_values.JxW(q);
+                      }
+            }
+          cell->get_dof_indices(dofs);
+          hanging_node_constraints_.distribute_local_to_global(mass, dofs, pressure_mass_);
+          laplace_constraints.distribute_local_to_global(laplace, dofs, pressure_laplace_);
+        }
+    pressure_mass_.compress(VectorOperation::add);
+    pressure_laplace_.compress(VectorOperation::add);
+
+    pressure_mass_jacobi_ = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
+    pressure_mass_jacobi_->initialize(pressure_mass_.block(1, 1));
+    pressure_laplace_amg_ = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = true;
+    data.higher_order_elements = parameters_.velocity_degree > 2;
+    data.smoother_sweeps       = 2;
+    data.aggregation_threshold = 0.02;
+    pressure_laplace_amg_->initialize(pressure_laplace_.block(1, 1), data);
+    pressure_operators_valid_ = true;
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::assemble_system(const BlockVector &convecting, const Linearization linearization)
+  {
+    system_matrix_ = 0;
+    system_rhs_    = 0;
+    const double rho   = parameters_.density;
+    const double mu    = parameters_.viscosity;
+    const double gamma = parameters_.grad_div;
+    const bool   transient = !steady_;
+    const double mass_coefficient = transient ? rho * bdf_alpha0_ / dt_ : 0.0;
+    // Right-hand side history of the BDF formula, as a multiple of u^n and u^{n-1}.
+    const double history_n   = transient ? (history_steps_ >= 1 && bdf_alpha0_ == 1.5 ? 2.0 : 1.0) / dt_ : 0.0;
+    const double history_nm1 = transient && bdf_alpha0_ == 1.5 ? -0.5 / dt_ : 0.0;
+
+    const unsigned int   degree = parameters_.velocity_degree;
+    const QGauss<dim>    quadrature(degree + 1);
+    const QGauss<dim - 1> face_quadrature(degree + 1);
+    FEValues<dim>     fe_values(*mapping_, fe_, quadrature,
+                            update_values | update_gradients | update_quadrature_points | update_JxW_values);
+    FEFaceValues<dim> fe_face_values(*mapping_, fe_, face_quadrature,
+                                     update_values | update_quadrature_points | update_normal_vectors |
+                                       update_JxW_values);
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+
+    const unsigned int                   n = fe_.n_dofs_per_cell();
+    const unsigned int                   n_q = quadrature.size();
+    FullMatrix<double>                   cell_matrix(n, n);
+    Vector<double>                       cell_rhs(n);
+    std::vector<types::global_dof_index> dofs(n);
+    std::vector<unsigned int>            component(n);
+    for (unsigned int i = 0; i < n; ++i)
+      component[i] = fe_.system_to_component_index(i).first;
+
+    std::vector<Tensor<1, dim>> phi_u(n), w(n_q), u_n(n_q), u_nm1(n_q);
+    std::vector<Tensor<2, dim>> grad_phi_u(n), grad_w(n_q);
+    std::vector<double>         div_phi_u(n), phi_p(n), div_w(n_q);
+    std::vector<Tensor<1, dim>> w_face(face_quadrature.size());
+    Vector<double>              force_value(dim);
+    const bool convection = linearization != Linearization::none;
+    const bool newton     = linearization == Linearization::newton;
+
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell_matrix = 0;
+          cell_rhs    = 0;
+          if (convection)
+            {
+              fe_values[velocities].get_function_values(convecting, w);
+              fe_values[velocities].get_function_gradients(convecting, grad_w);
+              fe_values[velocities].get_function_divergences(convecting, div_w);
+            }
+          if (transient)
+            {
+              fe_values[velocities].get_function_values(solution_, u_n);
+              fe_values[velocities].get_function_values(old_solution_, u_nm1);
+            }
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const double JxW = fe_values.JxW(q);
+              for (unsigned int k = 0; k < n; ++k)
+                {
+                  phi_u[k]      = fe_values[velocities].value(k, q);
+                  grad_phi_u[k] = fe_values[velocities].gradient(k, q);
+                  div_phi_u[k]  = fe_values[velocities].divergence(k, q);
+                  phi_p[k]      = fe_values[pressure].value(k, q);
+                }
+              body_force_->vector_value(fe_values.quadrature_point(q), force_value);
+              Tensor<1, dim> rhs_vector;
+              for (unsigned int d = 0; d < dim; ++d)
+                rhs_vector[d] = force_value[d];
+              if (transient)
+                rhs_vector += rho * (history_n * u_n[q] + history_nm1 * u_nm1[q]);
+              if (newton)
+                rhs_vector += rho * (grad_w[q] * w[q] + 0.5 * div_w[q] * w[q]);
+
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  if (component[i] == dim)
+                    {
+                      for (unsigned int j = 0; j < n; ++j)
+                        if (component[j] < dim)
+                          cell_matrix(i, j) -= phi_p[i] * div_phi_u[j] * JxW;
+                      continue;
+                    }
+                  const Tensor<1, dim> &v      = phi_u[i];
+                  const Tensor<2, dim> &grad_v = grad_phi_u[i];
+                  for (unsigned int j = 0; j < n; ++j)
+                    {
+                      if (component[j] == dim)
+                        {
+                          cell_matrix(i, j) -= div_phi_u[i] * phi_p[j] * JxW;
+                          continue;
+                        }
+                      double a = gamma * div_phi_u[i] * div_phi_u[j];
+                      if (component[i] == component[j])
+                        {
+                          a += mass_coefficient * (phi_u[j] * v) + mu * scalar_product(grad_phi_u[j], grad_v);
+                          if (convection)
+                            a += rho * ((grad_phi_u[j] * w[q]) * v + 0.5 * div_w[q] * (phi_u[j] * v));
+                        }
+                      if (newton)
+                        a += rho * ((grad_w[q] * phi_u[j]) * v + 0.5 * div_phi_u[j] * (w[q] * v));
+                      cell_matrix(i, j) += a * JxW;
+                    }
+                  cell_rhs(i) += rhs_vector * v * JxW;
+                }
+            }
+
+          // Traction -P n and backflow stabilisation on traction / do-nothing boundaries.
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary() && !boundary_conditions_[face->boundary_id()].is_dirichlet())
+              {
+                const auto  &bc = boundary_conditions_[face->boundary_id()];
+                fe_face_values.reinit(cell, face);
+                const bool backflow = convection && bc.backflow_stabilization > 0;
+                if (backflow)
+                  fe_face_values[velocities].get_function_values(convecting, w_face);
+                for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                  {
+                    const double          JxW    = fe_face_values.JxW(q);
+                    const Tensor<1, dim> &normal = fe_face_values.normal_vector(q);
+                    const double P = boundary_conditions_.traction_pressure(face->boundary_id(),
+                                                                            fe_face_values.quadrature_point(q));
+                    const double inflow = backflow ? std::min(w_face[q] * normal, 0.0) : 0.0;
+                    for (unsigned int i = 0; i < n; ++i)
+                      if (component[i] < dim)
+                        {
+                          const double vi = fe_face_values.shape_value(i, q);
+                          cell_rhs(i) -= P * normal[component[i]] * vi * JxW;
+                          if (inflow < 0)
+                            for (unsigned int j = 0; j < n; ++j)
+                              if (component[j] == component[i])
+                                cell_matrix(i, j) -= 0.5 * bc.backflow_stabilization * rho * inflow * vi *
+                                                     fe_face_values.shape_value(j, q) * JxW;
+                        }
+                  }
+              }
+          cell->get_dof_indices(dofs);
+          constraints_.distribute_local_to_global(cell_matrix, cell_rhs, dofs, system_matrix_, system_rhs_);
+        }
+    system_matrix_.compress(VectorOperation::add);
+    system_rhs_.compress(VectorOperation::add);
+
+    // Forces of other effects, assembled with hanging-node constraints; Dirichlet rows keep
+    // their prescribed values.
+    if (external_force_.l2_norm() > 0)
+      for (const auto i : external_force_.locally_owned_elements())
+        if (!constraints_.is_constrained(i))
+          system_rhs_.block(0)(i) += external_force_(i);
+    system_rhs_.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  LinearSolveInfo NavierStokes<dim>::solve_linear(BlockVector &x, const AffineConstraints<double> &constraints)
+  {
+    if (!pressure_operators_valid_)
+      assemble_pressure_operators();
+    if (!velocity_preconditioner_ || solves_since_preconditioner_ >= parameters_.preconditioner_refresh)
+      {
+        velocity_preconditioner_ = std::make_unique<VelocityBlockPreconditioner>();
+        if (parameters_.velocity_solver == "direct" ||
+            (parameters_.velocity_solver == "automatic" && steady_ && dim == 2))
+          velocity_preconditioner_->initialize_direct(system_matrix_.block(0, 0));
+        else
+          {
+            std::vector<std::vector<bool>>   constant_modes;
+            const FEValuesExtractors::Vector velocities(0);
+            DoFTools::extract_constant_modes(dof_handler_, fe_.component_mask(velocities), constant_modes);
+            velocity_preconditioner_->initialize_amg(system_matrix_.block(0, 0), constant_modes);
+          }
+        solves_since_preconditioner_ = 0;
+      }
+    ++solves_since_preconditioner_;
+
+    const double mass_factor = steady_ ? 0.0 : parameters_.density * bdf_alpha0_ / dt_;
+    const BlockSchurPreconditioner preconditioner(system_matrix_,
+                                                  *velocity_preconditioner_,
+                                                  *pressure_mass_jacobi_,
+                                                  pressure_laplace_amg_.get(),
+                                                  parameters_.viscosity + parameters_.grad_div,
+                                                  mass_factor);
+    const double rhs_norm = system_rhs_.l2_norm();
+    SolverControl control(parameters_.linear_max_iterations, std::max(parameters_.linear_tolerance * rhs_norm, 1e-300));
+    SolverGMRES<BlockVector> gmres(control, SolverGMRES<BlockVector>::AdditionalData(200, true));
+    try
+      {
+        gmres.solve(system_matrix_, x, system_rhs_, preconditioner);
+      }
+    catch (SolverControl::NoConvergence &e)
+      {
+        auto scientific = [](const double x) {
+          std::ostringstream s;
+          s << std::scientific << std::setprecision(3) << x;
+          return s.str();
+        };
+        AssertThrow(false,
+                    ExcSceneError("The fluid's linear solver diverged: GMRES did not reach the tolerance "
+                                  "in " + std::to_string(e.last_step) + " iterations (residual " +
+                                  scientific(e.last_residual) + ", target " +
+                                  scientific(control.tolerance()) +
+                                  "). Try a smaller time step, or raise Fluid/Linear solver/Maximum iterations."));
+      }
+    constraints.distribute(x);
+    if (pressure_defined_up_to_constant_)
+      normalize_pressure(x);
+    return {control.last_step(), control.last_value()};
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::normalize_pressure(BlockVector &owned) const
+  {
+    BlockVector ghosted(owned_partitioning_, relevant_partitioning_, communicator());
+    ghosted = owned;
+    const QGauss<dim> quadrature(parameters_.velocity_degree + 1);
+    FEValues<dim>     fe_values(*mapping_, fe_, quadrature, update_values | update_JxW_values);
+    std::vector<double> p(quadrature.size());
+    double              integral = 0, volume = 0;
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values[FEValuesExtractors::Scalar(dim)].get_function_values(ghosted, p);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              integral += p[q] * fe_values.JxW(q);
+              volume += fe_values.JxW(q);
+            }
+        }
+    const double mean = Utilities::MPI::sum(integral, communicator()) / Utilities::MPI::sum(volume, communicator());
+    owned.block(1).add(-mean);
+  }
+
+  template <int dim>
+  LinearSolveInfo NavierStokes<dim>::advance(const double new_time)
+  {
+    Assert(dt_ > 0, ExcInternalError());
+    steady_     = false;
+    bdf_alpha0_ = history_steps_ >= 1 ? 1.5 : 1.0;
+    make_constraints(new_time);
+    body_force_->set_time(new_time);
+
+    // Convecting velocity and initial guess: w = 2 u^n - u^{n-1} (BDF2) or u^n (first step).
+    BlockVector extrapolated(owned_partitioning_, communicator());
+    extrapolated = solution_;
+    if (history_steps_ >= 1)
+      {
+        extrapolated *= 2.0;
+        BlockVector old_owned(owned_partitioning_, communicator());
+        old_owned = old_solution_;
+        extrapolated.add(-1.0, old_owned);
+      }
+    BlockVector convecting(owned_partitioning_, relevant_partitioning_, communicator());
+    convecting = extrapolated;
+    assemble_system(convecting, parameters_.stokes ? Linearization::none : Linearization::oseen);
+
+    const LinearSolveInfo info = solve_linear(extrapolated, constraints_);
+    older_solution_ = old_solution_;
+    old_solution_   = solution_;
+    solution_       = extrapolated;
+    history_steps_  = std::min(history_steps_ + 1, 2u);
+    time_           = new_time;
+    return info;
+  }
+
+  template <int dim>
+  SteadySolveInfo NavierStokes<dim>::solve_steady(const double time)
+  {
+    steady_ = true;
+    time_   = time;
+    make_constraints(time);
+    body_force_->set_time(time);
+    SteadySolveInfo info;
+    BlockVector     owned(owned_partitioning_, communicator());
+    owned = solution_;
+    constraints_.distribute(owned);
+    // Inexact Newton (or Picard) in increment form: A(w) delta = b(w) - A(w) u, so that the
+    // nonlinear residual can be driven far below the linear solver's relative tolerance.
+    // A(u) u - b(u) is the same for the Picard and the Newton linearisation at u = w.
+    BlockVector residual(owned_partitioning_, communicator()), increment(owned_partitioning_, communicator());
+    for (unsigned int k = 0; k <= parameters_.nonlinear_max_iterations; ++k)
+      {
+        BlockVector convecting(owned_partitioning_, relevant_partitioning_, communicator());
+        convecting = owned;
+        // The first iteration is a Picard step: a Newton step from a flow that is still far
+        // from the solution diverges easily.
+        const Linearization linearization = parameters_.stokes ? Linearization::none :
+                                            (parameters_.newton && k > 0) ? Linearization::newton :
+                                                                            Linearization::oseen;
+        assemble_system(convecting, linearization);
+        system_matrix_.vmult(residual, owned);
+        residual.sadd(-1.0, 1.0, system_rhs_);
+        constraints_.set_zero(residual);
+        constraints_.set_zero(system_rhs_);
+        info.residual = residual.l2_norm() / std::max(system_rhs_.l2_norm(), 1e-300);
+        if (info.residual <= parameters_.nonlinear_tolerance)
+          {
+            info.converged = true;
+            break;
+          }
+        if (k == parameters_.nonlinear_max_iterations)
+          break;
+        system_rhs_ = residual;
+        increment   = 0;
+        const auto linear = solve_linear(increment, hanging_node_constraints_);
+        owned += increment;
+        info.linear_iterations += linear.iterations;
+        info.nonlinear_iterations = k + 1;
+      }
+    solution_       = owned;
+    old_solution_   = owned;
+    older_solution_ = owned;
+    return info;
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::execute_refinement()
+  {
+    parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(dof_handler_);
+    const std::vector<const BlockVector *> in = {&solution_, &old_solution_, &older_solution_};
+    triangulation_.prepare_coarsening_and_refinement();
+    transfer.prepare_for_coarsening_and_refinement(in);
+    triangulation_.execute_coarsening_and_refinement();
+    setup_dofs();
+    std::vector<BlockVector> out(3, BlockVector(owned_partitioning_, communicator()));
+    std::vector<BlockVector *> out_pointers = {&out[0], &out[1], &out[2]};
+    transfer.interpolate(out_pointers);
+    for (auto &v : out)
+      hanging_node_constraints_.distribute(v);
+    solution_       = out[0];
+    old_solution_   = out[1];
+    older_solution_ = out[2];
+  }
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector &NavierStokes<dim>::external_force()
+  {
+    return external_force_;
+  }
+
+  template <int dim>
+  Tensor<1, dim> NavierStokes<dim>::boundary_force(const types::boundary_id id) const
+  {
+    const double rho = parameters_.density, mu = parameters_.viscosity, gamma = parameters_.grad_div;
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+
+    // Time derivative and convecting velocity exactly as in the last solve:
+    // after a step, solution = u^{n+1}, old = u^n, older = u^{n-1}.
+    const bool   transient = !steady_;
+    const bool   bdf2      = transient && bdf_alpha0_ == 1.5;
+    const double a0        = transient ? bdf_alpha0_ / dt_ : 0.0;
+    const double h_n       = transient ? (bdf2 ? 2.0 : 1.0) / dt_ : 0.0;
+    const double h_nm1     = bdf2 ? -0.5 / dt_ : 0.0;
+    const double w_n       = steady_ ? 0.0 : (bdf2 ? 2.0 : 1.0);
+    const double w_nm1     = bdf2 ? -1.0 : 0.0;
+    const double w_self    = steady_ ? 1.0 : 0.0;
+
+    Tensor<1, dim> force;
+    const QGauss<dim> quadrature(parameters_.velocity_degree + 1);
+    FEValues<dim>     fe_values(*mapping_, fe_, quadrature,
+                            update_values | update_gradients | update_quadrature_points | update_JxW_values);
+    const unsigned int n_q = quadrature.size();
+    std::vector<Tensor<1, dim>> u(n_q), u_n(n_q), u_nm1(n_q), v(n_q);
+    std::vector<Tensor<2, dim>> grad_u(n_q), grad_u_n(n_q), grad_u_nm1(n_q), grad_v(n_q);
+    std::vector<double>         p(n_q), div_v(n_q), div_u(n_q), div_u_n(n_q), div_u_nm1(n_q);
+    Vector<double>              f(dim);
+    std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+
+    for (unsigned int k = 0; k < dim; ++k)
+      {
+        // The lifted unit vector e_k: 1 at the k-th velocity DoFs on boundary id, 0 elsewhere.
+        ComponentMask mask(dim + 1, false);
+        mask.set(k, true);
+        const IndexSet on_boundary = DoFTools::extract_boundary_dofs(dof_handler_, mask, {id});
+        BlockVector    lift(owned_partitioning_, communicator());
+        for (const auto i : on_boundary)
+          if (dof_handler_.locally_owned_dofs().is_element(i))
+            lift(i) = 1.0;
+        lift.compress(VectorOperation::insert);
+        hanging_node_constraints_.distribute(lift);
+        BlockVector lift_ghosted(owned_partitioning_, relevant_partitioning_, communicator());
+        lift_ghosted = lift;
+
+        double residual = 0;
+        for (const auto &cell : dof_handler_.active_cell_iterators())
+          if (cell->is_locally_owned() && cell->at_boundary())
+            {
+              cell->get_dof_indices(dofs);
+              if (std::none_of(dofs.begin(), dofs.end(), [&](const auto i) { return lift_ghosted(i) != 0; }))
+                continue;
+              fe_values.reinit(cell);
+              fe_values[velocities].get_function_values(lift_ghosted, v);
+              fe_values[velocities].get_function_gradients(lift_ghosted, grad_v);
+              fe_values[velocities].get_function_divergences(lift_ghosted, div_v);
+              fe_values[velocities].get_function_values(solution_, u);
+              fe_values[velocities].get_function_gradients(solution_, grad_u);
+              fe_values[velocities].get_function_divergences(solution_, div_u);
+              fe_values[pressure].get_function_values(solution_, p);
+              fe_values[velocities].get_function_values(old_solution_, u_n);
+              fe_values[velocities].get_function_gradients(old_solution_, grad_u_n);
+              fe_values[velocities].get_function_divergences(old_solution_, div_u_n);
+              fe_values[velocities].get_function_values(older_solution_, u_nm1);
+              fe_values[velocities].get_function_gradients(older_solution_, grad_u_nm1);
+              fe_values[velocities].get_function_divergences(older_solution_, div_u_nm1);
+              for (unsigned int q = 0; q < n_q; ++q)
+                {
+                  body_force_->vector_value(fe_values.quadrature_point(q), f);
+                  Tensor<1, dim> r = rho * (a0 * u[q] - h_n * u_n[q] - h_nm1 * u_nm1[q]);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    r[d] -= f[d];
+                  if (!parameters_.stokes)
+                    {
+                      const Tensor<1, dim> w      = w_self * u[q] + w_n * u_n[q] + w_nm1 * u_nm1[q];
+                      const double         div_w  = w_self * div_u[q] + w_n * div_u_n[q] + w_nm1 * div_u_nm1[q];
+                      r += rho * (grad_u[q] * w + 0.5 * div_w * u[q]);
+                    }
+                  const double a = r * v[q] + mu * scalar_product(grad_u[q], grad_v[q]) +
+                                   gamma * div_u[q] * div_v[q] - p[q] * div_v[q];
+                  residual += a * fe_values.JxW(q);
+                }
+            }
+        force[k] = -Utilities::MPI::sum(residual, communicator());
+      }
+    return force;
+  }
+
+  template class NavierStokes<2>;
+  template class NavierStokes<3>;
+} // namespace valsalva::fluid

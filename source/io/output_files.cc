@@ -1,0 +1,158 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/io/output_files.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+namespace valsalva::io
+{
+  using namespace dealii;
+
+  TimeSeriesWriter::TimeSeriesWriter(const std::string &filename, const std::vector<std::string> &columns, MPI_Comm comm)
+    : columns_(columns)
+    , writer_(Utilities::MPI::this_mpi_process(comm) == 0)
+  {
+    if (!writer_)
+      return;
+    out_.open(filename);
+    AssertThrow(out_.good(), ExcSceneError("Cannot write the time series file <" + filename + ">."));
+    for (unsigned int i = 0; i < columns_.size(); ++i)
+      out_ << (i ? "," : "") << columns_[i];
+    out_ << '\n' << std::flush;
+  }
+
+  void TimeSeriesWriter::write_row(const std::vector<double> &values)
+  {
+    Assert(values.size() == columns_.size(), ExcDimensionMismatch(values.size(), columns_.size()));
+    if (!writer_)
+      return;
+    out_ << std::setprecision(10);
+    for (unsigned int i = 0; i < values.size(); ++i)
+      out_ << (i ? "," : "") << values[i];
+    out_ << '\n' << std::flush;
+  }
+
+  PvdRecord::PvdRecord(const std::string &filename, MPI_Comm comm)
+    : filename_(filename)
+    , writer_(Utilities::MPI::this_mpi_process(comm) == 0)
+  {}
+
+  void PvdRecord::add(const double time, const std::string &piece_filename)
+  {
+    entries_.emplace_back(time, piece_filename);
+    if (!writer_)
+      return;
+    const std::string temporary = filename_ + ".tmp";
+    {
+      std::ofstream out(temporary);
+      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+          << "  <Collection>\n";
+      out << std::setprecision(12);
+      for (const auto &[t, file] : entries_)
+        out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+      out << "  </Collection>\n</VTKFile>\n";
+    }
+    std::filesystem::rename(temporary, filename_);
+  }
+
+  namespace
+  {
+    std::string quoted(const std::string &s)
+    {
+      std::string q = "\"";
+      for (const char c : s)
+        {
+          if (c == '"' || c == '\\')
+            q += '\\';
+          if (c == '\n')
+            {
+              q += "\\n";
+              continue;
+            }
+          q += c;
+        }
+      return q + "\"";
+    }
+  } // namespace
+
+  JsonObject &JsonObject::set(const std::string &key, const double value)
+  {
+    std::ostringstream s;
+    if (std::isfinite(value))
+      s << std::setprecision(10) << value;
+    else
+      s << "null";
+    entries_.emplace_back(key, s.str());
+    return *this;
+  }
+
+  JsonObject &JsonObject::set(const std::string &key, const long long value)
+  {
+    entries_.emplace_back(key, std::to_string(value));
+    return *this;
+  }
+
+  JsonObject &JsonObject::set(const std::string &key, const std::string &value)
+  {
+    entries_.emplace_back(key, quoted(value));
+    return *this;
+  }
+
+  JsonObject &JsonObject::set(const std::string &key, const JsonObject &value)
+  {
+    entries_.emplace_back(key, value.str(1)); // summaries nest one level deep
+    return *this;
+  }
+
+  JsonObject &JsonObject::set(const std::string &key, const std::vector<std::string> &values)
+  {
+    std::string list = "[";
+    for (unsigned int i = 0; i < values.size(); ++i)
+      list += (i ? ", " : "") + quoted(values[i]);
+    entries_.emplace_back(key, list + "]");
+    return *this;
+  }
+
+  std::string JsonObject::str(const unsigned int indent) const
+  {
+    const std::string pad(2 * indent, ' ');
+    std::string       s = "{\n";
+    for (unsigned int i = 0; i < entries_.size(); ++i)
+      {
+        s += pad + "  " + quoted(entries_[i].first) + ": " + entries_[i].second +
+             (i + 1 < entries_.size() ? ",\n" : "\n");
+      }
+    return s + pad + "}";
+  }
+
+  void JsonObject::write(const std::string &filename, MPI_Comm comm) const
+  {
+    if (Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    const std::string temporary = filename + ".tmp";
+    {
+      std::ofstream out(temporary);
+      AssertThrow(out.good(), ExcSceneError("Cannot write <" + filename + ">."));
+      out << str() << '\n';
+    }
+    std::filesystem::rename(temporary, filename);
+  }
+
+  void create_directory(const std::string &directory, MPI_Comm comm)
+  {
+    std::string error;
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::error_code code;
+        std::filesystem::create_directories(directory, code);
+        if (code)
+          error = code.message();
+      }
+    error = Utilities::MPI::broadcast(comm, error, 0);
+    AssertThrow(error.empty(),
+                ExcInvalidEntry("Scene/Output directory", directory, "it cannot be created: " + error));
+  }
+} // namespace valsalva::io

@@ -1,0 +1,101 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/scene/command_line.h>
+#include <valsalva/scene/fluid_simulation.h>
+#include <valsalva/scene/scene.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <iostream>
+
+namespace valsalva
+{
+  using namespace dealii;
+
+  namespace
+  {
+    const char *usage = "Usage:\n"
+                        "  valsalva SCENE.prm                    run a scene (also: mpirun -np N valsalva SCENE.prm)\n"
+                        "  valsalva --print-parameters [SCENE]   print the complete documented parameter file\n"
+                        "  valsalva --dry-run SCENE.prm          check a scene and report what it would build\n";
+
+    template <int dim>
+    int run_scene(Scene &scene, const bool dry_run, std::ostream &out)
+    {
+      const MPI_Comm     comm = MPI_COMM_WORLD;
+      ConditionalOStream log(out, Utilities::MPI::this_mpi_process(comm) == 0);
+      const auto        &p = scene.parameters();
+      log << "Scene " << scene.filename() << " (" << dim << "d)" << std::endl;
+      std::string off;
+      for (const auto &e : known_effects())
+        if (!p.has(e))
+          off += (off.empty() ? "" : ", ") + e;
+      log << "Effects on: fluid; off (not built): " << (off.empty() ? "none" : off) << std::endl;
+      FluidSimulation<dim> simulation(scene, comm, out);
+      if (dry_run)
+        {
+          const auto r = simulation.report();
+          log << "Dry run: the scene is valid.\n"
+              << "  fluid mesh: " << r.n_cells << " active cells\n"
+              << "  fluid DoFs: " << r.n_velocity_dofs + r.n_pressure_dofs << " (" << r.n_velocity_dofs
+              << " velocity + " << r.n_pressure_dofs << " pressure)\n"
+              << "  time: "
+              << (p.steady ? std::string("steady solve") :
+                             std::to_string(p.start_time) + " s to " + std::to_string(p.end_time) + " s, dt " +
+                               std::to_string(p.time_step) + " s")
+              << "\n  output: " << p.output_directory << "/" << std::endl;
+          return 0;
+        }
+      simulation.run();
+      return 0;
+    }
+  } // namespace
+
+  int run_arguments(const std::vector<std::string> &arguments, std::ostream &out, std::ostream &err)
+  {
+    const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    try
+      {
+        if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h")
+          {
+            (root ? (arguments.empty() ? err : out) : out) << (root ? usage : "");
+            return arguments.empty() ? 1 : 0;
+          }
+        if (arguments[0] == "--print-parameters")
+          {
+            AssertThrow(arguments.size() <= 2, ExcSceneError(std::string("--print-parameters takes at most one scene.\n") + usage));
+            const Scene scene = arguments.size() == 2 ? Scene(arguments[1]) : Scene();
+            if (root)
+              scene.print_parameters(out);
+            return 0;
+          }
+        const bool dry_run = arguments[0] == "--dry-run";
+        AssertThrow(arguments.size() == (dry_run ? 2u : 1u) && arguments.back()[0] != '-',
+                    ExcSceneError("Unexpected arguments.\n" + std::string(usage)));
+        Scene scene(arguments.back());
+        return scene.parameters().dimension == 2 ? run_scene<2>(scene, dry_run, out) :
+                                                   run_scene<3>(scene, dry_run, out);
+      }
+    catch (ExceptionBase &e)
+      {
+        if (root)
+          {
+            err << "valsalva: error: ";
+            e.print_info(err);
+            err << std::endl;
+          }
+        return 1;
+      }
+    catch (std::exception &e)
+      {
+        if (root)
+          err << "valsalva: error: " << e.what() << std::endl;
+        return 1;
+      }
+  }
+
+  int run_command_line(int argc, char **argv)
+  {
+    Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+    return run_arguments(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
+  }
+} // namespace valsalva

@@ -1,0 +1,7 @@
+# deal.II-style tests: <folder>/<name>.cc + <name>[.mpirun=N].output, compared with numdiff.
+set(TEST_LIBRARIES valsalva)
+set(TEST_TARGET valsalva_app)
+set(TEST_TIME_LIMIT 900)
+foreach(_folder base fluid scene)
+  add_subdirectory(${_folder})
+endforeach()
