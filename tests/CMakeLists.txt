@@ -2,6 +2,7 @@
 set(TEST_LIBRARIES valsalva)
 set(TEST_TARGET valsalva_app)
 set(TEST_TIME_LIMIT 900)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 foreach(_folder base fluid scene)
   add_subdirectory(${_folder})
 endforeach()

@@ -127,6 +127,9 @@ namespace valsalva::fluid
       data.higher_order_elements = true;
       data.smoother_sweeps       = 2;
       data.aggregation_threshold = 0.02;
+      // The velocity block is non-symmetric (convection): Chebyshev and Gauss-Seidel smoothers
+      // lose robustness once the cell CFL number nears 1, ILU does not (measured on 2D-2).
+      data.smoother_type = "ILU";
       amg_                       = std::make_unique<TrilinosWrappers::PreconditionAMG>();
       amg_->initialize(A, data);
     }
@@ -537,7 +540,9 @@ namespace valsalva::fluid
   }
 
   template <int dim>
-  LinearSolveInfo NavierStokes<dim>::solve_linear(BlockVector &x, const AffineConstraints<double> &constraints)
+  LinearSolveInfo NavierStokes<dim>::solve_linear(BlockVector                     &x,
+                                                  const AffineConstraints<double> &constraints,
+                                                  const double                     absolute_tolerance)
   {
     if (!pressure_operators_valid_)
       assemble_pressure_operators();
@@ -566,7 +571,8 @@ namespace valsalva::fluid
                                                   parameters_.viscosity + parameters_.grad_div,
                                                   mass_factor);
     const double rhs_norm = system_rhs_.l2_norm();
-    SolverControl control(parameters_.linear_max_iterations, std::max(parameters_.linear_tolerance * rhs_norm, 1e-300));
+    SolverControl control(parameters_.linear_max_iterations,
+                          std::max({parameters_.linear_tolerance * rhs_norm, absolute_tolerance, 1e-300}));
     SolverGMRES<BlockVector> gmres(control, SolverGMRES<BlockVector>::AdditionalData(200, true));
     try
       {
@@ -639,7 +645,7 @@ namespace valsalva::fluid
     convecting = extrapolated;
     assemble_system(convecting, parameters_.stokes ? Linearization::none : Linearization::oseen);
 
-    const LinearSolveInfo info = solve_linear(extrapolated, constraints_);
+    const LinearSolveInfo info = solve_linear(extrapolated, constraints_, 0.0);
     older_solution_ = old_solution_;
     old_solution_   = solution_;
     solution_       = extrapolated;
@@ -677,7 +683,8 @@ namespace valsalva::fluid
         residual.sadd(-1.0, 1.0, system_rhs_);
         constraints_.set_zero(residual);
         constraints_.set_zero(system_rhs_);
-        info.residual = residual.l2_norm() / std::max(system_rhs_.l2_norm(), 1e-300);
+        const double rhs_norm = system_rhs_.l2_norm();
+        info.residual         = residual.l2_norm() / std::max(rhs_norm, 1e-300);
         if (info.residual <= parameters_.nonlinear_tolerance)
           {
             info.converged = true;
@@ -687,7 +694,8 @@ namespace valsalva::fluid
           break;
         system_rhs_ = residual;
         increment   = 0;
-        const auto linear = solve_linear(increment, hanging_node_constraints_);
+        // The increment need not be more accurate than the nonlinear tolerance asks.
+        const auto linear = solve_linear(increment, hanging_node_constraints_, 0.1 * parameters_.nonlinear_tolerance * rhs_norm);
         owned += increment;
         info.linear_iterations += linear.iterations;
         info.nonlinear_iterations = k + 1;

@@ -6,6 +6,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <iostream>
+#include <sstream>
 
 namespace valsalva
 {
@@ -79,9 +80,11 @@ namespace valsalva
       {
         if (root)
           {
-            err << "valsalva: error: ";
-            e.print_info(err);
-            err << std::endl;
+            std::ostringstream message;
+            e.print_info(message);
+            std::string text = message.str();
+            text.erase(0, text.find_first_not_of(" \n"));
+            err << "valsalva: error: " << text << std::endl;
           }
         return 1;
       }

@@ -22,6 +22,10 @@ namespace valsalva
                       "Boundary ids whose mean pressure (dyn/cm^2) goes to timeseries.csv.");
     prm.declare_entry("Pressure points", "", Patterns::Anything(),
                       "Points whose pressure goes to timeseries.csv: coordinates by ',', points by ';' (cm).");
+    prm.declare_entry("Exact solution", "", Patterns::Anything(),
+                      "For verification: the exact velocity and pressure, dim+1 expressions separated "
+                      "by ';' in x, y, z, t. summary.json then reports the L2 errors at the end "
+                      "(the pressure error up to a constant).");
     prm.enter_subsection("Cylinder benchmark");
     prm.declare_entry("Enabled", "false", Patterns::Bool(),
                       "Report the Schäfer-Turek quantities c_D, c_L, Δp (and for unsteady runs the "
@@ -44,6 +48,9 @@ namespace valsalva
     flux_ids          = parse_boundary_ids("Diagnostics/Flux boundary ids", prm.get("Flux boundary ids"));
     mean_pressure_ids = parse_boundary_ids("Diagnostics/Mean pressure boundary ids", prm.get("Mean pressure boundary ids"));
     pressure_points   = parse_points<dim>("Diagnostics/Pressure points", prm.get("Pressure points"));
+    exact_solution    = prm.get("Exact solution");
+    if (!exact_solution.empty())
+      fluid::make_expression<dim>("Diagnostics/Exact solution", exact_solution, dim + 1);
     prm.enter_subsection("Cylinder benchmark");
     cylinder_benchmark = prm.get_bool("Enabled");
     cylinder_id        = prm.get_integer("Cylinder boundary id");

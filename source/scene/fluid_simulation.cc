@@ -200,6 +200,16 @@ namespace valsalva
             summary.set("shedding_periods_analysed", static_cast<long long>(periodic.periods));
           }
       }
+    if (!diagnostics_parameters_.exact_solution.empty())
+      {
+        const auto exact = fluid::make_expression<dim>("Diagnostics/Exact solution",
+                                                       diagnostics_parameters_.exact_solution, dim + 1);
+        exact->set_time(solver_->time());
+        const auto [u_error, p_error] =
+          fluid::compute_l2_errors(solver_->mapping(), solver_->dof_handler(), solver_->solution(), *exact);
+        summary.set("velocity_l2_error", u_error);
+        summary.set("pressure_l2_error", p_error);
+      }
     summary.write(scene_parameters_.output_directory + "/summary.json", comm_);
   }
 

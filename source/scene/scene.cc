@@ -7,7 +7,11 @@
 #include <valsalva/scene/fluid_diagnostics.h>
 #include <valsalva/scene/scene.h>
 
+#include <fstream>
+#include <map>
 #include <ostream>
+#include <regex>
+#include <sstream>
 
 namespace valsalva
 {
@@ -120,6 +124,123 @@ namespace valsalva
     DiagnosticsParameters<2>::declare_parameters(prm);
   }
 
+  namespace
+  {
+    std::string trim(const std::string &s)
+    {
+      const auto first = s.find_first_not_of(" \t\r");
+      const auto last  = s.find_last_not_of(" \t\r");
+      return first == std::string::npos ? "" : s.substr(first, last - first + 1);
+    }
+
+    /// Entries and subsections declared under each subsection path ("" is the top level).
+    struct Declarations
+    {
+      std::map<std::string, std::vector<std::string>> entries, subsections;
+    };
+
+    Declarations read_declarations(const ParameterHandler &prm)
+    {
+      std::ostringstream text;
+      prm.print_parameters(text, ParameterHandler::ShortPRM);
+      std::istringstream       lines(text.str());
+      std::vector<std::string> path;
+      Declarations             d;
+      std::string              line;
+      auto                     current = [&]() { return join(path, "/"); };
+      while (std::getline(lines, line))
+        {
+          line = trim(line);
+          if (line.rfind("subsection ", 0) == 0)
+            {
+              d.subsections[current()].push_back(trim(line.substr(11)));
+              path.push_back(trim(line.substr(11)));
+            }
+          else if (line == "end" && !path.empty())
+            path.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            d.entries[current()].push_back(trim(line.substr(4, line.find('=') - 4)));
+        }
+      return d;
+    }
+
+    unsigned int edit_distance(const std::string &a, const std::string &b)
+    {
+      std::vector<unsigned int> row(b.size() + 1);
+      for (unsigned int j = 0; j <= b.size(); ++j)
+        row[j] = j;
+      for (unsigned int i = 1; i <= a.size(); ++i)
+        {
+          unsigned int diagonal = row[0];
+          row[0]                = i;
+          for (unsigned int j = 1; j <= b.size(); ++j)
+            {
+              const unsigned int above = row[j];
+              row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                                 diagonal + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0u : 1u)});
+              diagonal = above;
+            }
+        }
+      return row[b.size()];
+    }
+
+    std::string suggestion(const std::string &name, const std::vector<std::string> &candidates)
+    {
+      std::string  best;
+      unsigned int best_distance = 4; // suggest only close matches
+      for (const auto &c : candidates)
+        if (const auto d = edit_distance(name, c); d < best_distance)
+          {
+            best          = c;
+            best_distance = d;
+          }
+      return best.empty() ? "" : " Did you mean <" + best + ">?";
+    }
+  } // namespace
+
+  std::string explain_parse_error(const ParameterHandler &prm, const std::string &filename, const std::string &message)
+  {
+    std::smatch m;
+    if (!std::regex_search(message, m, std::regex("Line <([0-9]+)>")))
+      return message;
+    const unsigned int line_number = std::stoul(m[1]);
+    std::ifstream      in(filename);
+    std::vector<std::string> path;
+    std::string              line;
+    for (unsigned int n = 1; n <= line_number && std::getline(in, line); ++n)
+      {
+        line = trim(line.substr(0, line.find('#')));
+        if (n == line_number)
+          break;
+        if (line.rfind("subsection ", 0) == 0)
+          path.push_back(trim(line.substr(11)));
+        else if (line == "end" && !path.empty())
+          path.pop_back();
+      }
+    const Declarations d     = read_declarations(prm);
+    const std::string  where = path.empty() ? std::string("at the top level") : "in subsection <" + join(path, "/") + ">";
+    const std::string  at    = " (line " + std::to_string(line_number) + " of " + filename + ")";
+    if (line.rfind("set ", 0) == 0 && line.find('=') != std::string::npos)
+      {
+        const std::string name  = trim(line.substr(4, line.find('=') - 4));
+        const auto       &valid = d.entries.count(join(path, "/")) ? d.entries.at(join(path, "/")) : std::vector<std::string>();
+        if (std::find(valid.begin(), valid.end(), name) == valid.end())
+          return "There is no entry <" + name + "> " + where + at + "." + suggestion(name, valid) +
+                 "\nValid entries there: " + (valid.empty() ? std::string("none") : join(valid, ", ")) + ".";
+      }
+    if (line.rfind("subsection ", 0) == 0)
+      {
+        const std::string name  = trim(line.substr(11));
+        const auto       &valid = d.subsections.count(join(path, "/")) ? d.subsections.at(join(path, "/")) : std::vector<std::string>();
+        std::string       hint;
+        if (name.rfind("Boundary ", 0) == 0)
+          hint = "\nA subsection <Boundary N> needs N listed in Fluid/Boundary conditions/Boundary ids.";
+        return "There is no subsection <" + name + "> " + where + at + "." + suggestion(name, valid) +
+               "\nValid subsections there: " + (valid.empty() ? std::string("none") : join(valid, ", ")) + "." + hint;
+      }
+    return message;
+  }
+
   Scene::Scene()
     : prm_(std::make_unique<ParameterHandler>())
   {
@@ -144,7 +265,16 @@ namespace valsalva
     // Pass 2: everything, strictly.
     prm_ = std::make_unique<ParameterHandler>();
     declare_parameters(*prm_, ids);
-    prm_->parse_input(filename);
+    try
+      {
+        prm_->parse_input(filename);
+      }
+    catch (ExceptionBase &e)
+      {
+        std::ostringstream message;
+        e.print_info(message);
+        AssertThrow(false, ExcSceneError(explain_parse_error(*prm_, filename, message.str())));
+      }
     parameters_.parse_parameters(*prm_);
   }
 

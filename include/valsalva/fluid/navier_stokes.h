@@ -128,7 +128,9 @@ namespace valsalva::fluid
     void assemble_system(const BlockVector &convecting, const Linearization linearization);
     void assemble_pressure_operators();
     /// Solves the assembled system; @p constraints are then applied to the solution.
-    LinearSolveInfo solve_linear(BlockVector &solution_owned, const dealii::AffineConstraints<double> &constraints);
+    /// The tolerance is the larger of the relative one and @p absolute_tolerance.
+    LinearSolveInfo solve_linear(BlockVector &solution_owned, const dealii::AffineConstraints<double> &constraints,
+                                 const double absolute_tolerance);
     /// Removes the mean of the pressure when it is only defined up to a constant.
     void normalize_pressure(BlockVector &owned) const;
 

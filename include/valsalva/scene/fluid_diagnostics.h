@@ -19,6 +19,7 @@ namespace valsalva
   {
     std::vector<dealii::types::boundary_id> force_ids, flux_ids, mean_pressure_ids;
     std::vector<dealii::Point<dim>>         pressure_points;
+    std::string                             exact_solution; ///< "u; v; [w;] p" or empty
 
     bool                       cylinder_benchmark = false;
     dealii::types::boundary_id cylinder_id        = 2;

@@ -41,6 +41,11 @@ namespace valsalva
     bool        has(const std::string &effect) const { return effects.count(effect) == 1; }
   };
 
+  /// A clearer message for a ParameterHandler parse error of @p filename: for an unknown entry
+  /// or subsection, the subsection it was in, the valid names there and the closest one.
+  std::string explain_parse_error(const dealii::ParameterHandler &prm, const std::string &filename,
+                                  const std::string &message);
+
   class Scene
   {
   public:

@@ -1,0 +1,22 @@
+// Schäfer & Turek (1996), benchmark 2D-1 (steady flow around a cylinder, Re 20), run from the
+// shipped scene prm/benchmarks/cylinder_2d1.prm. Expected values: the published reference
+// intervals (c_D 5.57-5.59, c_L 0.0104-0.0110, Δp 0.1172-0.1176; ../shared/reference/benchmarks.md).
+// The .mpirun=2 variant checks the same intervals and that 2 ranks give the same coefficients
+// as 1 rank to 5 significant digits (both output files print the same rounded values).
+#include "../tests.h"
+
+int main(int argc, char **argv)
+{
+  using namespace valsalva::testing;
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const auto result = run_scene(shipped_scene("prm/benchmarks/cylinder_2d1.prm", "cylinder_2d1_output"), "cylinder_2d1.prm");
+  out() << "exit status " << result.status << std::endl;
+  const std::string summary = "cylinder_2d1_output/summary.json";
+  const double      drag    = summary_value(summary, "drag_coefficient");
+  const double      lift    = summary_value(summary, "lift_coefficient");
+  const double      dp      = summary_value(summary, "pressure_difference");
+  check_range("c_D", drag, 5.57, 5.59);
+  check_range("c_L", lift, 0.0104, 0.0110);
+  check_range("delta p", dp, 0.1172, 0.1176);
+  out() << std::setprecision(5) << "c_D = " << drag << ", c_L = " << lift << ", delta p = " << dp << std::endl;
+}

@@ -1,0 +1,108 @@
+// Bad input stops the run with a clear message and a non-zero exit status, and never crashes.
+// Expected: for each case, exit status 1 and a message that names the entry (or file) and the
+// offending value; the checks below look for those names in the message.
+#include "../tests.h"
+
+using namespace valsalva::testing;
+
+namespace
+{
+  const std::string good_scene = R"(
+subsection Scene
+  set Output directory = bad_input_output
+end
+subsection Time stepping
+  set Time step = 0.1
+  set End time  = 0.2
+end
+subsection Fluid
+  set Viscosity = 1
+  subsection Mesh
+    set Generator           = hyper_rectangle
+    set Generator arguments = 0, 0 : 1, 1 : true
+  end
+  subsection Boundary conditions
+    set Boundary ids = 0, 1, 2, 3
+    subsection Boundary 0
+      set Type     = velocity
+      set Velocity = y*(1-y); 0
+    end
+    subsection Boundary 1
+      set Type = do-nothing
+    end
+    subsection Boundary 2
+      set Type = no-slip
+    end
+    subsection Boundary 3
+      set Type = no-slip
+    end
+  end
+end
+)";
+
+  std::string join_words(const std::vector<std::string> &words)
+  {
+    std::string s;
+    for (const auto &w : words)
+      s += (s.empty() ? "<" : ", <") + w + ">";
+    return s;
+  }
+
+  std::string replace(const std::string &text, const std::string &from, const std::string &to)
+  {
+    const auto position = text.find(from);
+    if (position == std::string::npos)
+      throw std::runtime_error("test set-up: <" + from + "> not found");
+    return text.substr(0, position) + to + text.substr(position + from.size());
+  }
+
+  void expect_failure(const std::string &what, const std::string &scene, const std::vector<std::string> &words,
+                      const std::vector<std::string> &options = {})
+  {
+    const auto result = run_scene(scene, "bad_input.prm", options);
+    bool       named  = true;
+    for (const auto &w : words)
+      named = named && result.errors.find(w) != std::string::npos;
+    out() << what << ": exit status " << result.status << ", message names " << join_words(words) << ": "
+          << (named ? "yes" : "NO") << std::endl;
+    if (!named && is_root())
+      std::cerr << result.errors << std::endl;
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  {
+    const auto result = run_scene(good_scene, "bad_input.prm", {"--dry-run"});
+    out() << "the unmodified scene: exit status " << result.status << std::endl;
+  }
+  expect_failure("misspelled entry", replace(good_scene, "set Viscosity = 1", "set Viscosty = 1"), {"Viscosty", "Fluid", "Did you mean <Viscosity>"});
+  expect_failure("out-of-range value", replace(good_scene, "set Viscosity = 1", "set Viscosity = -1"), {"Viscosity", "-1"});
+  expect_failure("value of the wrong kind", replace(good_scene, "set End time  = 0.2", "set End time  = soon"), {"End time", "soon"});
+  expect_failure("unknown selection", replace(good_scene, "set Type = do-nothing", "set Type = outflow"), {"Type", "outflow"});
+  expect_failure("missing mesh file",
+                 replace(good_scene, "set Generator           = hyper_rectangle", "set Source = file\n    set File = no_such_mesh.msh"),
+                 {"no_such_mesh.msh", "Fluid/Mesh/File"});
+  expect_failure("boundary id the mesh lacks", replace(good_scene, "set Boundary ids = 0, 1, 2, 3", "set Boundary ids = 0, 1, 2, 3, 7") +
+                                                 "subsection Fluid\n subsection Boundary conditions\n  subsection Boundary 7\n   set Type = no-slip\n  end\n end\nend\n",
+                 {"Boundary ids", "no boundary id 7"});
+  expect_failure("mesh boundary id without a condition",
+                 replace(replace(good_scene, "set Boundary ids = 0, 1, 2, 3", "set Boundary ids = 0, 1, 2"),
+                         "    subsection Boundary 3\n      set Type = no-slip\n    end\n", ""),
+                 {"Boundary ids", "boundary id 3 has no condition"});
+  expect_failure("condition for an unlisted boundary id", replace(good_scene, "set Boundary ids = 0, 1, 2, 3", "set Boundary ids = 0, 1, 2"),
+                 {"Boundary 3", "Boundary ids"});
+  expect_failure("invalid expression", replace(good_scene, "y*(1-y); 0", "y*(1-q); 0"), {"Velocity", "y*(1-q)"});
+  expect_failure("wrong number of components", replace(good_scene, "y*(1-y); 0", "y*(1-y)"), {"Velocity", "expected 3"});
+  expect_failure("end before start", replace(good_scene, "set End time  = 0.2", "set End time  = -1"), {"End time", "Start time"});
+  expect_failure("unknown generator", replace(good_scene, "hyper_rectangle", "hyper_rectangel"), {"Generator", "hyper_rectangel"});
+  expect_failure("effect not available", replace(good_scene, "set Output directory", "set Effects = fluid, structure\n  set Output directory"),
+                 {"Effects", "structure"});
+  {
+    std::ostringstream log, errors;
+    const int          status = valsalva::run_arguments({"--dry-run", "no_such_scene.prm"}, log, errors);
+    out() << "missing scene file: exit status " << status << ", message names <no_such_scene.prm>: "
+          << (errors.str().find("no_such_scene.prm") != std::string::npos ? "yes" : "NO") << std::endl;
+  }
+}

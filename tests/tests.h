@@ -1,0 +1,87 @@
+#pragma once
+// Helpers shared by Valsalva's tests: run a scene from .prm text, read summary.json, and
+// print checks as lines that do not depend on round-off ("<what> in [a, b]: yes").
+#include <valsalva/scene/command_line.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace valsalva::testing
+{
+  inline bool is_root()
+  {
+    return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  }
+
+  /// Prints on rank 0 only.
+  inline std::ostream &out()
+  {
+    static std::ostringstream sink;
+    sink.str("");
+    return is_root() ? std::cout : sink;
+  }
+
+  inline std::string read_file(const std::string &name)
+  {
+    std::ifstream      in(name);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  /// The text of a scene shipped in prm/, with the output folder redirected to @p output.
+  inline std::string shipped_scene(const std::string &relative_path, const std::string &output)
+  {
+    std::string text = read_file(std::string(VALSALVA_SOURCE_DIR) + "/" + relative_path);
+    return std::regex_replace(text, std::regex("set Output directory *= *[^\n]*"), "set Output directory = " + output);
+  }
+
+  struct RunResult
+  {
+    int         status = 0;
+    std::string errors;
+    std::string log;
+  };
+
+  /// Writes @p prm_text to @p file_name and runs it with valsalva's command line.
+  inline RunResult run_scene(const std::string &prm_text, const std::string &file_name,
+                             const std::vector<std::string> &options = {})
+  {
+    if (is_root())
+      std::ofstream(file_name) << prm_text;
+    MPI_Barrier(MPI_COMM_WORLD);
+    std::vector<std::string> arguments = options;
+    arguments.push_back(file_name);
+    std::ostringstream log, errors;
+    RunResult          r;
+    r.status = run_arguments(arguments, log, errors);
+    r.errors = errors.str();
+    r.log    = log.str();
+    return r;
+  }
+
+  /// A number from a flat key of summary.json (NaN if absent).
+  inline double summary_value(const std::string &summary_file, const std::string &key)
+  {
+    const std::string text = read_file(summary_file);
+    std::smatch       m;
+    if (std::regex_search(text, m, std::regex("\"" + key + "\": *([-+0-9.eE]+)")))
+      return std::stod(m[1]);
+    return std::nan("");
+  }
+
+  inline void check_range(const std::string &what, const double value, const double low, const double high)
+  {
+    out() << what << " in [" << low << ", " << high << "]: " << (value >= low && value <= high ? "yes" : "NO")
+          << std::endl;
+    if (!(value >= low && value <= high) && is_root())
+      std::cerr << what << " = " << std::setprecision(10) << value << std::endl;
+  }
+} // namespace valsalva::testing
