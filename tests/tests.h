@@ -20,12 +20,12 @@ namespace valsalva::testing
     return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   }
 
-  /// Prints on rank 0 only.
+  /// The file "output" that the test driver compares (written on rank 0 only); anything
+  /// else a test prints (std::cout, std::cerr) is for a human reading the log.
   inline std::ostream &out()
   {
-    static std::ostringstream sink;
-    sink.str("");
-    return is_root() ? std::cout : sink;
+    static std::ofstream      file(is_root() ? "output" : "/dev/null");
+    return file;
   }
 
   inline std::string read_file(const std::string &name)

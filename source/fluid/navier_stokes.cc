@@ -128,8 +128,9 @@ namespace valsalva::fluid
       data.smoother_sweeps       = 2;
       data.aggregation_threshold = 0.02;
       // The velocity block is non-symmetric (convection): Chebyshev and Gauss-Seidel smoothers
-      // lose robustness once the cell CFL number nears 1, ILU does not (measured on 2D-2).
-      data.smoother_type = "ILU";
+      // lose robustness once the cell CFL number nears 1, ILU does not (measured on 2D-2). ML's
+      // own "ILU" smoother fails on more than one rank; IFPACK's (ILU by default) works.
+      data.smoother_type = "IFPACK";
       amg_                       = std::make_unique<TrilinosWrappers::PreconditionAMG>();
       amg_->initialize(A, data);
     }
@@ -226,6 +227,10 @@ namespace valsalva::fluid
   template <int dim>
   void NavierStokes<dim>::setup_dofs()
   {
+    // Preconditioners refer to the matrices: release them before the matrices change.
+    velocity_preconditioner_.reset();
+    pressure_laplace_amg_.reset();
+    pressure_mass_jacobi_.reset();
     dof_handler_.distribute_dofs(fe_);
     std::vector<unsigned int> block_of_component(dim + 1, 0);
     block_of_component[dim] = 1;
@@ -234,7 +239,7 @@ namespace valsalva::fluid
     n_u_                      = dofs_per_block[0];
     n_p_                      = dofs_per_block[1];
 
-    const IndexSet &owned = dof_handler_.locally_owned_dofs();
+    const IndexSet owned = dof_handler_.locally_owned_dofs();
     relevant_dofs_        = DoFTools::extract_locally_relevant_dofs(dof_handler_);
     owned_partitioning_   = {owned.get_view(0, n_u_), owned.get_view(n_u_, n_u_ + n_p_)};
     relevant_partitioning_ = {relevant_dofs_.get_view(0, n_u_), relevant_dofs_.get_view(n_u_, n_u_ + n_p_)};
@@ -242,6 +247,7 @@ namespace valsalva::fluid
     hanging_node_constraints_.clear();
     hanging_node_constraints_.reinit(relevant_dofs_);
     DoFTools::make_hanging_node_constraints(dof_handler_, hanging_node_constraints_);
+    hanging_node_constraints_.make_consistent_in_parallel(owned, relevant_dofs_, communicator());
     hanging_node_constraints_.close();
     make_constraints(time_);
 
@@ -259,6 +265,10 @@ namespace valsalva::fluid
       // Dirichlet values change in time: build the pattern with hanging nodes only, so that
       // it stays valid when the boundary constraints are rebuilt.
       DoFTools::make_sparsity_pattern(dof_handler_, coupling, dsp, hanging_node_constraints_, false);
+      // Constrained (hanging) pressure DoFs get a diagonal entry, although p does not couple to p.
+      for (const auto i : relevant_dofs_)
+        if (i >= n_u_)
+          dsp.add(i, i);
       SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant_dofs_);
       system_matrix_.clear();
       system_matrix_.reinit(owned_partitioning_, dsp, comm);
@@ -281,7 +291,6 @@ namespace valsalva::fluid
     old_solution_.reinit(owned_partitioning_, relevant_partitioning_, comm);
     older_solution_.reinit(owned_partitioning_, relevant_partitioning_, comm);
     external_force_.reinit(owned_partitioning_[0], comm);
-    velocity_preconditioner_.reset();
     pressure_operators_valid_ = false;
   }
 
@@ -301,6 +310,8 @@ namespace valsalva::fluid
     for (const auto &[id, function] : velocity_functions)
       VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, *function, constraints_,
                                                fe_.component_mask(velocities));
+    // A DoF on a rank interface may touch a Dirichlet face on one rank only: agree on it.
+    constraints_.make_consistent_in_parallel(dof_handler_.locally_owned_dofs(), relevant_dofs_, communicator());
     constraints_.close();
   }
 
@@ -332,6 +343,7 @@ namespace valsalva::fluid
     for (const auto id : boundary_conditions_.traction_ids())
       VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, Functions::ZeroFunction<dim>(dim + 1),
                                                laplace_constraints, fe_.component_mask(pressure));
+    laplace_constraints.make_consistent_in_parallel(dof_handler_.locally_owned_dofs(), relevant_dofs_, communicator());
     laplace_constraints.close();
 
     pressure_mass_    = 0;
@@ -366,12 +378,28 @@ namespace valsalva::fluid
                       }
             }
           cell->get_dof_indices(dofs);
-          hanging_node_constraints_.distribute_local_to_global(mass, dofs, pressure_mass_);
-          laplace_constraints.distribute_local_to_global(laplace, dofs, pressure_laplace_);
+          std::vector<types::global_dof_index> pressure_dofs;
+          std::vector<unsigned int>            local;
+          for (unsigned int i = 0; i < n; ++i)
+            if (fe_.system_to_component_index(i).first == dim)
+              {
+                pressure_dofs.push_back(dofs[i]);
+                local.push_back(i);
+              }
+          FullMatrix<double> pp_mass(local.size()), pp_laplace(local.size());
+          for (unsigned int i = 0; i < local.size(); ++i)
+            for (unsigned int j = 0; j < local.size(); ++j)
+              {
+                pp_mass(i, j)    = mass(local[i], local[j]);
+                pp_laplace(i, j) = laplace(local[i], local[j]);
+              }
+          hanging_node_constraints_.distribute_local_to_global(pp_mass, pressure_dofs, pressure_mass_);
+          laplace_constraints.distribute_local_to_global(pp_laplace, pressure_dofs, pressure_laplace_);
         }
     pressure_mass_.compress(VectorOperation::add);
     pressure_laplace_.compress(VectorOperation::add);
 
+    pressure_laplace_amg_.reset();
     pressure_mass_jacobi_ = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
     pressure_mass_jacobi_->initialize(pressure_mass_.block(1, 1));
     pressure_laplace_amg_ = std::make_unique<TrilinosWrappers::PreconditionAMG>();
@@ -548,15 +576,24 @@ namespace valsalva::fluid
       assemble_pressure_operators();
     if (!velocity_preconditioner_ || solves_since_preconditioner_ >= parameters_.preconditioner_refresh)
       {
+        velocity_preconditioner_.reset();
         velocity_preconditioner_ = std::make_unique<VelocityBlockPreconditioner>();
         if (parameters_.velocity_solver == "direct" ||
             (parameters_.velocity_solver == "automatic" && steady_ && dim == 2))
           velocity_preconditioner_->initialize_direct(system_matrix_.block(0, 0));
         else
           {
-            std::vector<std::vector<bool>>   constant_modes;
-            const FEValuesExtractors::Vector velocities(0);
-            DoFTools::extract_constant_modes(dof_handler_, fe_.component_mask(velocities), constant_modes);
+            // Constant modes of the velocity block, indexed like its locally owned rows.
+            const IndexSet &velocity_rows = owned_partitioning_[0];
+            std::vector<std::vector<bool>> constant_modes(dim, std::vector<bool>(velocity_rows.n_elements(), false));
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                ComponentMask mask(dim + 1, false);
+                mask.set(c, true);
+                for (const auto i : DoFTools::extract_dofs(dof_handler_, mask))
+                  if (velocity_rows.is_element(i))
+                    constant_modes[c][velocity_rows.index_within_set(i)] = true;
+              }
             velocity_preconditioner_->initialize_amg(system_matrix_.block(0, 0), constant_modes);
           }
         solves_since_preconditioner_ = 0;
@@ -596,6 +633,15 @@ namespace valsalva::fluid
     if (pressure_defined_up_to_constant_)
       normalize_pressure(x);
     return {control.last_step(), control.last_value()};
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::zero_constrained_entries(BlockVector &owned) const
+  {
+    for (const auto i : dof_handler_.locally_owned_dofs())
+      if (constraints_.is_constrained(i))
+        owned(i) = 0;
+    owned.compress(VectorOperation::insert);
   }
 
   template <int dim>
@@ -681,8 +727,8 @@ namespace valsalva::fluid
         assemble_system(convecting, linearization);
         system_matrix_.vmult(residual, owned);
         residual.sadd(-1.0, 1.0, system_rhs_);
-        constraints_.set_zero(residual);
-        constraints_.set_zero(system_rhs_);
+        zero_constrained_entries(residual);
+        zero_constrained_entries(system_rhs_);
         const double rhs_norm = system_rhs_.l2_norm();
         info.residual         = residual.l2_norm() / std::max(rhs_norm, 1e-300);
         if (info.residual <= parameters_.nonlinear_tolerance)

@@ -1,8 +1,8 @@
 // Schäfer & Turek (1996), benchmark 2D-1 (steady flow around a cylinder, Re 20), run from the
 // shipped scene prm/benchmarks/cylinder_2d1.prm. Expected values: the published reference
 // intervals (c_D 5.57-5.59, c_L 0.0104-0.0110, Δp 0.1172-0.1176; ../shared/reference/benchmarks.md).
-// The .mpirun=2 variant checks the same intervals and that 2 ranks give the same coefficients
-// as 1 rank to 5 significant digits (both output files print the same rounded values).
+// The rounded coefficients on the last line are printed so that a change in the discretisation
+// shows up; they lie inside the published intervals checked above.
 #include "../tests.h"
 
 int main(int argc, char **argv)

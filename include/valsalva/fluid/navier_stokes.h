@@ -131,6 +131,8 @@ namespace valsalva::fluid
     /// The tolerance is the larger of the relative one and @p absolute_tolerance.
     LinearSolveInfo solve_linear(BlockVector &solution_owned, const dealii::AffineConstraints<double> &constraints,
                                  const double absolute_tolerance);
+    /// Sets the locally owned constrained entries of @p owned to zero.
+    void zero_constrained_entries(BlockVector &owned) const;
     /// Removes the mean of the pressure when it is only defined up to a constant.
     void normalize_pressure(BlockVector &owned) const;
 
