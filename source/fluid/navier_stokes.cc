@@ -109,6 +109,27 @@ namespace valsalva::fluid
       return join(pieces, ";");
     }
 
+    /// Values, gradients and divergences of the velocity part of a (u, p) vector at the
+    /// quadrature points of a cell.
+    template <int dim>
+    struct VelocityAtPoints
+    {
+      explicit VelocityAtPoints(const unsigned int n)
+        : value(n)
+        , gradient(n)
+        , divergence(n)
+      {}
+      void evaluate(const FEValues<dim> &fe_values, const BlockVector &vector)
+      {
+        const FEValuesExtractors::Vector velocities(0);
+        fe_values[velocities].get_function_values(vector, value);
+        fe_values[velocities].get_function_gradients(vector, gradient);
+        fe_values[velocities].get_function_divergences(vector, divergence);
+      }
+      std::vector<Tensor<1, dim>> value;
+      std::vector<Tensor<2, dim>> gradient;
+      std::vector<double>         divergence;
+    };
   } // namespace
 
   /**
@@ -800,9 +821,8 @@ namespace valsalva::fluid
     FEValues<dim>     fe_values(*mapping_, fe_, quadrature,
                             update_values | update_gradients | update_quadrature_points | update_JxW_values);
     const unsigned int n_q = quadrature.size();
-    std::vector<Tensor<1, dim>> u(n_q), u_n(n_q), u_nm1(n_q), v(n_q);
-    std::vector<Tensor<2, dim>> grad_u(n_q), grad_u_n(n_q), grad_u_nm1(n_q), grad_v(n_q);
-    std::vector<double>         p(n_q), div_v(n_q), div_u(n_q), div_u_n(n_q), div_u_nm1(n_q);
+    VelocityAtPoints<dim> u(n_q), u_n(n_q), u_nm1(n_q), v(n_q);
+    std::vector<double>   p(n_q);
     Vector<double>              f(dim);
     std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
 
@@ -829,33 +849,25 @@ namespace valsalva::fluid
               if (std::none_of(dofs.begin(), dofs.end(), [&](const auto i) { return lift_ghosted(i) != 0; }))
                 continue;
               fe_values.reinit(cell);
-              fe_values[velocities].get_function_values(lift_ghosted, v);
-              fe_values[velocities].get_function_gradients(lift_ghosted, grad_v);
-              fe_values[velocities].get_function_divergences(lift_ghosted, div_v);
-              fe_values[velocities].get_function_values(solution_, u);
-              fe_values[velocities].get_function_gradients(solution_, grad_u);
-              fe_values[velocities].get_function_divergences(solution_, div_u);
+              v.evaluate(fe_values, lift_ghosted);
+              u.evaluate(fe_values, solution_);
+              u_n.evaluate(fe_values, old_solution_);
+              u_nm1.evaluate(fe_values, older_solution_);
               fe_values[pressure].get_function_values(solution_, p);
-              fe_values[velocities].get_function_values(old_solution_, u_n);
-              fe_values[velocities].get_function_gradients(old_solution_, grad_u_n);
-              fe_values[velocities].get_function_divergences(old_solution_, div_u_n);
-              fe_values[velocities].get_function_values(older_solution_, u_nm1);
-              fe_values[velocities].get_function_gradients(older_solution_, grad_u_nm1);
-              fe_values[velocities].get_function_divergences(older_solution_, div_u_nm1);
               for (unsigned int q = 0; q < n_q; ++q)
                 {
                   body_force_->vector_value(fe_values.quadrature_point(q), f);
-                  Tensor<1, dim> r = rho * (a0 * u[q] - h_n * u_n[q] - h_nm1 * u_nm1[q]);
+                  Tensor<1, dim> r = rho * (a0 * u.value[q] - h_n * u_n.value[q] - h_nm1 * u_nm1.value[q]);
                   for (unsigned int d = 0; d < dim; ++d)
                     r[d] -= f[d];
                   if (!parameters_.stokes)
                     {
-                      const Tensor<1, dim> w      = w_self * u[q] + w_n * u_n[q] + w_nm1 * u_nm1[q];
-                      const double         div_w  = w_self * div_u[q] + w_n * div_u_n[q] + w_nm1 * div_u_nm1[q];
-                      r += rho * (grad_u[q] * w + 0.5 * div_w * u[q]);
+                      const Tensor<1, dim> w      = w_self * u.value[q] + w_n * u_n.value[q] + w_nm1 * u_nm1.value[q];
+                      const double         div_w  = w_self * u.divergence[q] + w_n * u_n.divergence[q] + w_nm1 * u_nm1.divergence[q];
+                      r += rho * (u.gradient[q] * w + 0.5 * div_w * u.value[q]);
                     }
-                  const double a = r * v[q] + mu * scalar_product(grad_u[q], grad_v[q]) +
-                                   gamma * div_u[q] * div_v[q] - p[q] * div_v[q];
+                  const double a = r * v.value[q] + mu * scalar_product(u.gradient[q], v.gradient[q]) +
+                                   gamma * u.divergence[q] * v.divergence[q] - p[q] * v.divergence[q];
                   residual += a * fe_values.JxW(q);
                 }
             }
