@@ -323,14 +323,10 @@ namespace valsalva::fluid
     constraints_.reinit(relevant_dofs_);
     constraints_.merge(hanging_node_constraints_);
     const FEValuesExtractors::Vector velocities(0);
-    std::map<types::boundary_id, const Function<dim> *> velocity_functions;
-    for (const auto &[id, bc] : boundary_conditions_.conditions())
-      if (bc.is_dirichlet())
-        velocity_functions[id] = bc.velocity.get();
-    // Later conditions win at shared vertices; the order of the map is by boundary id.
-    for (const auto &[id, function] : velocity_functions)
-      VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, *function, constraints_,
-                                               fe_.component_mask(velocities));
+    // At vertices shared by two Dirichlet ids the first (lowest) id wins.
+    for (const auto id : boundary_conditions_.dirichlet_ids())
+      VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, *boundary_conditions_[id].velocity,
+                                               constraints_, fe_.component_mask(velocities));
     // A DoF on a rank interface may touch a Dirichlet face on one rank only: agree on it.
     constraints_.make_consistent_in_parallel(dof_handler_.locally_owned_dofs(), relevant_dofs_, communicator());
     constraints_.close();

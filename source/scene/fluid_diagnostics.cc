@@ -4,6 +4,7 @@
 #include <valsalva/scene/fluid_diagnostics.h>
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 namespace valsalva
@@ -103,13 +104,16 @@ namespace valsalva
   template <int dim>
   std::vector<double> FluidMeasurements<dim>::measure(const fluid::NavierStokes<dim> &solver) const
   {
-    std::vector<double> values;
+    std::vector<double>                                 values;
+    std::map<types::boundary_id, Tensor<1, dim>> forces; // each boundary's force once per step
+    auto force_on = [&](const types::boundary_id id) -> const Tensor<1, dim> & {
+      if (forces.count(id) == 0)
+        forces[id] = solver.boundary_force(id);
+      return forces[id];
+    };
     for (const auto id : parameters_.force_ids)
-      {
-        const auto f = solver.boundary_force(id);
-        for (unsigned int d = 0; d < dim; ++d)
-          values.push_back(f[d]);
-      }
+      for (unsigned int d = 0; d < dim; ++d)
+        values.push_back(force_on(id)[d]);
     for (const auto id : parameters_.flux_ids)
       values.push_back(fluid::integrate_over_boundary(solver.mapping(), solver.dof_handler(), solver.solution(), id).flux);
     for (const auto id : parameters_.mean_pressure_ids)
@@ -119,7 +123,7 @@ namespace valsalva
       values.push_back(fluid::point_pressure(solver.mapping(), solver.dof_handler(), solver.solution(), p));
     if (parameters_.cylinder_benchmark)
       {
-        const auto c = cylinder_coefficients(solver);
+        const auto c = cylinder_coefficients(solver, force_on(parameters_.cylinder_id));
         values.insert(values.end(), {c.drag, c.lift, c.pressure_difference});
       }
     return values;
@@ -127,9 +131,9 @@ namespace valsalva
 
   template <int dim>
   typename FluidMeasurements<dim>::Coefficients
-  FluidMeasurements<dim>::cylinder_coefficients(const fluid::NavierStokes<dim> &solver) const
+  FluidMeasurements<dim>::cylinder_coefficients(const fluid::NavierStokes<dim> &solver,
+                                                const Tensor<1, dim>           &force) const
   {
-    const auto   force = solver.boundary_force(parameters_.cylinder_id);
     const double scale = 2.0 / (density_ * parameters_.mean_velocity * parameters_.mean_velocity *
                                 parameters_.diameter * (dim == 3 ? parameters_.height : 1.0));
     Coefficients c;

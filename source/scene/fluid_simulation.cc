@@ -78,6 +78,7 @@ namespace valsalva
                        Triangulation<dim>::limit_level_difference_at_vertices |
                        Triangulation<dim>::smoothing_on_refinement | Triangulation<dim>::smoothing_on_coarsening))
     , timer_(log_, TimerOutput::never, TimerOutput::wall_times)
+    , fluid_record_(scene.parameters().output_directory + "/fluid.pvd", comm)
   {
     auto &prm = scene.prm();
     fluid_parameters_.parse_parameters(prm);
@@ -153,10 +154,7 @@ namespace valsalva
     data_out.build_patches(solver_->mapping(), fluid_parameters_.velocity_degree, DataOut<dim>::curved_inner_cells);
     const std::string piece = data_out.write_vtu_with_pvtu_record(scene_parameters_.output_directory + "/", "fluid",
                                                                   step, comm_, 5);
-    pvd_entries_.emplace_back(solver_->time(), piece);
-    io::PvdRecord record(scene_parameters_.output_directory + "/fluid.pvd", comm_);
-    for (const auto &[time, file] : pvd_entries_)
-      record.add(time, file);
+    fluid_record_.add(solver_->time(), piece);
   }
 
   template <int dim>
@@ -282,7 +280,7 @@ namespace valsalva
             AssertThrow(info.converged,
                         ExcSceneError("The steady solver did not converge in " +
                                       std::to_string(info.nonlinear_iterations) + " iterations (relative residual " +
-                                      std::to_string(info.residual) +
+                                      Utilities::to_string(info.residual) +
                                       "). Raise Fluid/Nonlinear solver/Maximum iterations, or use Mode = unsteady."));
             steps_taken_             = 1;
             total_linear_iterations_ = info.linear_iterations;

@@ -46,7 +46,8 @@ namespace valsalva
     {
       double drag = 0, lift = 0, pressure_difference = 0;
     };
-    Coefficients cylinder_coefficients(const fluid::NavierStokes<dim> &solver) const;
+    Coefficients cylinder_coefficients(const fluid::NavierStokes<dim> &solver,
+                                       const dealii::Tensor<1, dim>   &cylinder_force) const;
 
   private:
     const DiagnosticsParameters<dim> &parameters_;

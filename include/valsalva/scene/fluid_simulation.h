@@ -8,6 +8,7 @@
 #include <valsalva/fluid/adaptive_refinement.h>
 #include <valsalva/fluid/mesh.h>
 #include <valsalva/fluid/navier_stokes.h>
+#include <valsalva/io/output_files.h>
 #include <valsalva/scene/fluid_diagnostics.h>
 #include <valsalva/scene/scene.h>
 
@@ -64,6 +65,6 @@ namespace valsalva
     double              wall_time_ = 0;
     std::vector<double> times_, drag_, lift_;
     std::vector<double> last_coefficients_;
-    std::vector<std::pair<double, std::string>> pvd_entries_;
+    io::PvdRecord       fluid_record_; ///< fluid.pvd
   };
 } // namespace valsalva
