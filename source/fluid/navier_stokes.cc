@@ -14,6 +14,8 @@
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
+#include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
 
 #include <iomanip>
 #include <sstream>
@@ -152,8 +154,14 @@ namespace valsalva::fluid
       // lose robustness once the cell CFL number nears 1, ILU does not (measured on 2D-2). ML's
       // own "ILU" smoother fails on more than one rank; IFPACK's (ILU by default) works.
       data.smoother_type = "IFPACK";
-      amg_                       = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-      amg_->initialize(A, data);
+      Teuchos::ParameterList list;
+      data.set_parameters(list, null_space_, A);
+      // Without this ML's IFPACK smoother defaults to "Amesos", an exact sparse LU of each
+      // rank's block: robust but several times slower per cycle, and not scalable.
+      list.set("smoother: ifpack type", std::string("ILU"));
+      list.set("smoother: ifpack level-of-fill", 0.0);
+      amg_ = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      amg_->initialize(A, list);
     }
 
     void initialize_direct(const TrilinosWrappers::SparseMatrix &A)
@@ -172,6 +180,7 @@ namespace valsalva::fluid
     }
 
   private:
+    std::unique_ptr<Epetra_MultiVector>                null_space_; // ML keeps a view of it
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg_;
     std::unique_ptr<SolverControl>                     control_;
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct_;
