@@ -61,10 +61,12 @@ namespace valsalva::fluid
                       "(sparse LU of the velocity block, robust but costly in 3d), or automatic "
                       "(direct for steady 2d solves, amg otherwise).");
     prm.declare_entry("Preconditioner refresh interval",
-                      "1",
+                      "10",
                       Patterns::Integer(1),
-                      "Rebuild the velocity AMG every this many linear solves (the matrix changes "
-                      "with the convecting velocity; reuse trades iterations for set-up time).");
+                      "Time-dependent runs: rebuild the velocity-block preconditioner every this many "
+                      "time steps, and sooner when GMRES needs more than twice the iterations it "
+                      "needed right after the last rebuild (the matrix changes slowly from step to "
+                      "step). Steady solves rebuild it at every Newton/Picard iteration.");
     prm.leave_subsection();
     prm.enter_subsection("Nonlinear solver");
     prm.declare_entry("Method", "newton", Patterns::Selection("newton|picard"), "Steady Navier-Stokes iteration.");
@@ -248,6 +250,9 @@ namespace valsalva::fluid
     , dof_handler_(triangulation)
   {
     body_force_ = make_expression<dim>("Fluid/Body force", first_components(parameters.body_force, dim), dim);
+    has_zero_body_force_ = true;
+    for (const auto &expression : Utilities::split_string_list(first_components(parameters.body_force, dim), ';'))
+      has_zero_body_force_ = has_zero_body_force_ && (expression == "0" || expression == "0.0");
     pressure_defined_up_to_constant_ = boundary_conditions_.traction_ids().empty();
   }
 
@@ -472,13 +477,19 @@ namespace valsalva::fluid
     for (unsigned int i = 0; i < n; ++i)
       component[i] = fe_.system_to_component_index(i).first;
 
-    std::vector<Tensor<1, dim>> phi_u(n), w(n_q), u_n(n_q), u_nm1(n_q);
-    std::vector<Tensor<2, dim>> grad_phi_u(n), grad_w(n_q);
-    std::vector<double>         div_phi_u(n), phi_p(n), div_w(n_q);
+    // Shape data of the (primitive) system element as scalars: value and gradient of the one
+    // nonzero component of shape function k. The loops below use them instead of tensor-valued
+    // views, which is several times faster.
+    std::vector<double>         phi(n);
+    std::vector<Tensor<1, dim>> grad_phi(n);
+    std::vector<Tensor<1, dim>> w(n_q), u_n(n_q), u_nm1(n_q);
+    std::vector<Tensor<2, dim>> grad_w(n_q);
+    std::vector<double>         div_w(n_q);
     std::vector<Tensor<1, dim>> w_face(face_quadrature.size());
     Vector<double>              force_value(dim);
     const bool convection = linearization != Linearization::none;
     const bool newton     = linearization == Linearization::newton;
+    const bool body_force = !has_zero_body_force_;
 
     for (const auto &cell : dof_handler_.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -502,50 +513,51 @@ namespace valsalva::fluid
               const double JxW = fe_values.JxW(q);
               for (unsigned int k = 0; k < n; ++k)
                 {
-                  phi_u[k]      = fe_values[velocities].value(k, q);
-                  grad_phi_u[k] = fe_values[velocities].gradient(k, q);
-                  div_phi_u[k]  = fe_values[velocities].divergence(k, q);
-                  phi_p[k]      = fe_values[pressure].value(k, q);
+                  phi[k]      = fe_values.shape_value(k, q);
+                  grad_phi[k] = fe_values.shape_grad(k, q);
                 }
-              body_force_->vector_value(fe_values.quadrature_point(q), force_value);
               Tensor<1, dim> rhs_vector;
-              for (unsigned int d = 0; d < dim; ++d)
-                rhs_vector[d] = force_value[d];
+              if (body_force)
+                {
+                  body_force_->vector_value(fe_values.quadrature_point(q), force_value);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    rhs_vector[d] = force_value[d];
+                }
               if (transient)
                 rhs_vector += rho * (history_n * u_n[q] + history_nm1 * u_nm1[q]);
               if (newton)
                 rhs_vector += rho * (grad_w[q] * w[q] + 0.5 * div_w[q] * w[q]);
+              const Tensor<1, dim> rho_w        = convection ? rho * w[q] : Tensor<1, dim>();
+              const double         reaction     = mass_coefficient + (convection ? 0.5 * rho * div_w[q] : 0.0);
 
               for (unsigned int i = 0; i < n; ++i)
                 {
-                  if (component[i] == dim)
+                  const unsigned int ci = component[i];
+                  if (ci == dim) // continuity row: -q div u
                     {
                       for (unsigned int j = 0; j < n; ++j)
                         if (component[j] < dim)
-                          cell_matrix(i, j) -= phi_p[i] * div_phi_u[j] * JxW;
+                          cell_matrix(i, j) -= phi[i] * grad_phi[j][component[j]] * JxW;
                       continue;
                     }
-                  const Tensor<1, dim> &v      = phi_u[i];
-                  const Tensor<2, dim> &grad_v = grad_phi_u[i];
+                  const double          v      = phi[i] * JxW;
+                  const Tensor<1, dim>  grad_v = grad_phi[i] * JxW;
                   for (unsigned int j = 0; j < n; ++j)
                     {
-                      if (component[j] == dim)
+                      const unsigned int cj = component[j];
+                      if (cj == dim) // -p div v
                         {
-                          cell_matrix(i, j) -= div_phi_u[i] * phi_p[j] * JxW;
+                          cell_matrix(i, j) -= grad_v[ci] * phi[j];
                           continue;
                         }
-                      double a = gamma * div_phi_u[i] * div_phi_u[j];
-                      if (component[i] == component[j])
-                        {
-                          a += mass_coefficient * (phi_u[j] * v) + mu * scalar_product(grad_phi_u[j], grad_v);
-                          if (convection)
-                            a += rho * ((grad_phi_u[j] * w[q]) * v + 0.5 * div_w[q] * (phi_u[j] * v));
-                        }
+                      double a = gamma * grad_v[ci] * grad_phi[j][cj];
+                      if (ci == cj)
+                        a += (reaction * phi[j] + rho_w * grad_phi[j]) * v + mu * (grad_phi[j] * grad_v);
                       if (newton)
-                        a += rho * ((grad_w[q] * phi_u[j]) * v + 0.5 * div_phi_u[j] * (w[q] * v));
-                      cell_matrix(i, j) += a * JxW;
+                        a += rho * (grad_w[q][ci][cj] * phi[j] + 0.5 * grad_phi[j][cj] * w[q][ci]) * v;
+                      cell_matrix(i, j) += a;
                     }
-                  cell_rhs(i) += rhs_vector * v * JxW;
+                  cell_rhs(i) += rhs_vector[ci] * v;
                 }
             }
 
@@ -600,7 +612,9 @@ namespace valsalva::fluid
   {
     if (!pressure_operators_valid_)
       assemble_pressure_operators();
-    if (!velocity_preconditioner_ || solves_since_preconditioner_ >= parameters_.preconditioner_refresh)
+    const bool stale = solves_since_preconditioner_ >= parameters_.preconditioner_refresh ||
+                       last_iterations_ > 2 * std::max(iterations_after_rebuild_, 5u);
+    if (!velocity_preconditioner_ || steady_ || stale)
       {
         velocity_preconditioner_.reset();
         velocity_preconditioner_ = std::make_unique<VelocityBlockPreconditioner>();
@@ -624,6 +638,7 @@ namespace valsalva::fluid
           }
         solves_since_preconditioner_ = 0;
       }
+    const bool rebuilt = solves_since_preconditioner_ == 0;
     ++solves_since_preconditioner_;
 
     const double mass_factor = steady_ ? 0.0 : parameters_.density * bdf_alpha0_ / dt_;
@@ -655,6 +670,9 @@ namespace valsalva::fluid
                                   scientific(control.tolerance()) +
                                   "). Try a smaller time step, or raise Fluid/Linear solver/Maximum iterations."));
       }
+    last_iterations_ = control.last_step();
+    if (rebuilt)
+      iterations_after_rebuild_ = last_iterations_;
     constraints.distribute(x);
     if (pressure_defined_up_to_constant_)
       normalize_pressure(x);

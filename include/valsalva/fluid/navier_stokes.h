@@ -46,7 +46,7 @@ namespace valsalva::fluid
 
     double       linear_tolerance       = 1e-8; ///< relative to the right-hand side
     unsigned int linear_max_iterations  = 1000;
-    unsigned int preconditioner_refresh = 1; ///< rebuild AMG every this many solves
+    unsigned int preconditioner_refresh = 10; ///< unsteady: rebuild AMG every this many steps
     std::string  velocity_solver        = "automatic"; ///< automatic | amg | direct
 
     bool         newton                = true; ///< steady: Newton, else Picard
@@ -159,10 +159,13 @@ namespace valsalva::fluid
     dealii::TrilinosWrappers::MPI::Vector external_force_;
 
     std::shared_ptr<dealii::FunctionParser<dim>> body_force_;
+    bool has_zero_body_force_ = false; ///< skip evaluating the expression "0; 0; 0"
     std::unique_ptr<VelocityBlockPreconditioner>                  velocity_preconditioner_;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG>    pressure_laplace_amg_;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionJacobi> pressure_mass_jacobi_;
     unsigned int solves_since_preconditioner_ = 0;
+    unsigned int iterations_after_rebuild_    = 0; ///< GMRES iterations of the first solve after a rebuild
+    unsigned int last_iterations_             = 0;
     bool         pressure_operators_valid_    = false;
 
     double       time_          = 0;
