@@ -71,9 +71,15 @@ namespace valsalva::fluid
         prm.enter_subsection(subsection_name(id));
         prm.declare_entry("Type",
                           "no-slip",
-                          Patterns::Selection("no-slip|velocity|traction|do-nothing"),
+                          Patterns::Selection("no-slip|velocity|traction|do-nothing|circulation"),
                           "no-slip: u = 0; velocity: u given by 'Velocity'; traction: normal "
-                          "traction -P n with P given by 'Pressure'; do-nothing: zero traction.");
+                          "traction -P n with P given by 'Pressure'; do-nothing: zero traction; "
+                          "circulation: normal traction from the model in Circulation/Boundary <id>.");
+        prm.declare_entry("Tangential velocity",
+                          "free",
+                          Patterns::Selection("free|zero"),
+                          "For traction, do-nothing and circulation boundaries: zero also imposes "
+                          "u x n = 0 (the flow crosses the boundary normally).");
         prm.declare_entry("Velocity",
                           dim == 2 ? "0; 0" : "0; 0; 0",
                           Patterns::Anything(),
@@ -121,8 +127,12 @@ namespace valsalva::fluid
           bc.type = BoundaryType::velocity;
         else if (type == "traction")
           bc.type = BoundaryType::traction;
+        else if (type == "circulation")
+          bc.type = BoundaryType::circulation;
         else
           bc.type = BoundaryType::do_nothing;
+        bc.zero_tangential_velocity = !bc.is_dirichlet() && prm.get("Tangential velocity") == "zero";
+        bc.externally_controlled    = bc.type == BoundaryType::circulation;
 
         const std::string zero_velocity = dim == 2 ? "0; 0; 0" : "0; 0; 0; 0";
         bc.velocity = make_expression<dim>(path + "Velocity",
@@ -217,6 +227,26 @@ namespace valsalva::fluid
     std::set<types::boundary_id> ids;
     for (const auto &[id, bc] : conditions_)
       if (!bc.is_dirichlet())
+        ids.insert(id);
+    return ids;
+  }
+
+  template <int dim>
+  std::set<types::boundary_id> BoundaryConditions<dim>::ids_of_type(const BoundaryType type) const
+  {
+    std::set<types::boundary_id> ids;
+    for (const auto &[id, bc] : conditions_)
+      if (bc.type == type)
+        ids.insert(id);
+    return ids;
+  }
+
+  template <int dim>
+  std::set<types::boundary_id> BoundaryConditions<dim>::tangentially_constrained_ids() const
+  {
+    std::set<types::boundary_id> ids;
+    for (const auto &[id, bc] : conditions_)
+      if (bc.zero_tangential_velocity)
         ids.insert(id);
     return ids;
   }

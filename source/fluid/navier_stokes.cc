@@ -327,6 +327,39 @@ namespace valsalva::fluid
     older_solution_.reinit(owned_partitioning_, relevant_partitioning_, comm);
     external_force_.reinit(owned_partitioning_[0], comm);
     pressure_operators_valid_ = false;
+    flux_functionals_.clear();
+    for (const auto id : boundary_conditions_.ids_of_type(BoundaryType::circulation))
+      flux_functionals_[id] = assemble_flux_functional(id);
+  }
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector NavierStokes<dim>::assemble_flux_functional(const types::boundary_id id) const
+  {
+    BlockVector           functional(owned_partitioning_, communicator());
+    const QGauss<dim - 1> face_quadrature(parameters_.velocity_degree + 1);
+    FEFaceValues<dim>     fe_face_values(*mapping_, fe_, face_quadrature,
+                                     update_values | update_normal_vectors | update_JxW_values);
+    const unsigned int                   n = fe_.n_dofs_per_cell();
+    Vector<double>                       cell_vector(n);
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && face->boundary_id() == id)
+            {
+              fe_face_values.reinit(cell, face);
+              cell_vector = 0;
+              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                for (unsigned int i = 0; i < n; ++i)
+                  if (const unsigned int c = fe_.system_to_component_index(i).first; c < dim)
+                    cell_vector(i) += fe_face_values.shape_value(i, q) * fe_face_values.normal_vector(q)[c] *
+                                      fe_face_values.JxW(q);
+              cell->get_dof_indices(dofs);
+              // Condensed: constrained DoFs pass their part to the DoFs they depend on.
+              constraints_.distribute_local_to_global(cell_vector, dofs, functional);
+            }
+    functional.compress(VectorOperation::add);
+    return functional.block(0);
   }
 
   template <int dim>
@@ -341,6 +374,15 @@ namespace valsalva::fluid
     for (const auto id : boundary_conditions_.dirichlet_ids())
       VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, *boundary_conditions_[id].velocity,
                                                constraints_, fe_.component_mask(velocities));
+    // u x n = 0 where asked; DoFs already constrained (walls, hanging nodes) keep their constraint.
+    if (const auto ids = boundary_conditions_.tangentially_constrained_ids(); !ids.empty())
+      {
+        const Functions::ZeroFunction<dim>                       zero(dim);
+        std::map<types::boundary_id, const Function<dim> *> functions;
+        for (const auto id : ids)
+          functions[id] = &zero;
+        VectorTools::compute_nonzero_tangential_flux_constraints(dof_handler_, 0, ids, functions, constraints_, *mapping_);
+      }
     // A DoF on a rank interface may touch a Dirichlet face on one rank only: agree on it.
     constraints_.make_consistent_in_parallel(dof_handler_.locally_owned_dofs(), relevant_dofs_, communicator());
     constraints_.close();
@@ -442,6 +484,35 @@ namespace valsalva::fluid
     pressure_laplace_amg_->initialize(pressure_laplace_.block(1, 1), data);
     pressure_operators_valid_ = true;
   }
+
+  namespace
+  {
+    /// The system matrix plus the implicit boundary resistances, A + sum_k R_k b_k b_k^T, with
+    /// b_k the outward-flux functional of boundary k: the resistive part of a boundary pressure
+    /// P = P_0 + R Q acts on the new flux. A rank-one term per boundary costs a dot product per
+    /// GMRES iteration and is never stored.
+    class SystemWithResistances
+    {
+    public:
+      explicit SystemWithResistances(const BlockMatrix &matrix)
+        : matrix(matrix)
+      {}
+      void add(const double resistance, const TrilinosWrappers::MPI::Vector &functional)
+      {
+        terms.emplace_back(resistance, &functional);
+      }
+      void vmult(BlockVector &dst, const BlockVector &src) const
+      {
+        matrix.vmult(dst, src);
+        for (const auto &[resistance, functional] : terms)
+          dst.block(0).add(resistance * (*functional * src.block(0)), *functional);
+      }
+
+    private:
+      const BlockMatrix                                                  &matrix;
+      std::vector<std::pair<double, const TrilinosWrappers::MPI::Vector *>> terms;
+    };
+  } // namespace
 
   template <int dim>
   void NavierStokes<dim>::assemble_system(const BlockVector &convecting, const Linearization linearization)
@@ -654,7 +725,11 @@ namespace valsalva::fluid
     SolverGMRES<BlockVector> gmres(control, SolverGMRES<BlockVector>::AdditionalData(200, true));
     try
       {
-        gmres.solve(system_matrix_, x, system_rhs_, preconditioner);
+        SystemWithResistances system(system_matrix_);
+        for (const auto &[id, functional] : flux_functionals_)
+          if (const double r = boundary_conditions_[id].external_resistance; r > 0)
+            system.add(r, functional);
+        gmres.solve(system, x, system_rhs_, preconditioner);
       }
     catch (SolverControl::NoConvergence &e)
       {

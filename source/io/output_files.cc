@@ -103,7 +103,20 @@ namespace valsalva::io
 
   JsonObject &JsonObject::set(const std::string &key, const JsonObject &value)
   {
-    entries_.emplace_back(key, value.str(1)); // summaries nest one level deep
+    entries_.emplace_back(key, value.str());
+    return *this;
+  }
+
+  JsonObject &JsonObject::set(const std::string &key, const std::vector<JsonObject> &values)
+  {
+    std::string list = "[";
+    for (unsigned int i = 0; i < values.size(); ++i)
+      {
+        list += i ? ",\n  " : "\n  ";
+        for (const char c : values[i].str())
+          list += c == '\n' ? std::string("\n  ") : std::string(1, c);
+      }
+    entries_.emplace_back(key, list + (values.empty() ? "]" : "\n]"));
     return *this;
   }
 
@@ -122,8 +135,11 @@ namespace valsalva::io
     std::string       s = "{\n";
     for (unsigned int i = 0; i < entries_.size(); ++i)
       {
-        s += pad + "  " + quoted(entries_[i].first) + ": " + entries_[i].second +
-             (i + 1 < entries_.size() ? ",\n" : "\n");
+        // Nested values were rendered at depth 0: indent their continuation lines.
+        std::string value;
+        for (const char c : entries_[i].second)
+          value += c == '\n' ? "\n" + pad + "  " : std::string(1, c);
+        s += pad + "  " + quoted(entries_[i].first) + ": " + value + (i + 1 < entries_.size() ? ",\n" : "\n");
       }
     return s + pad + "}";
   }

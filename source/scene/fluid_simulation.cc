@@ -1,4 +1,5 @@
 #include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
 #include <valsalva/fluid/flow_quantities.h>
 #include <valsalva/io/output_files.h>
 #include <valsalva/scene/fluid_simulation.h>
@@ -96,16 +97,75 @@ namespace valsalva
     boundary_conditions_.check_against_mesh(fluid::collect_boundary_ids(triangulation_));
     for (const auto id : diagnostics_parameters_.force_ids)
       boundary_conditions_[id]; // throws if the id has no condition
+    build_circulation();
     solver_ = std::make_unique<fluid::NavierStokes<dim>>(fluid_parameters_, boundary_conditions_, triangulation_);
     solver_->setup_dofs();
     measurements_ = std::make_unique<FluidMeasurements<dim>>(diagnostics_parameters_, fluid_parameters_.density);
   }
 
   template <int dim>
+  void FluidSimulation<dim>::build_circulation()
+  {
+    const auto circulation_ids = boundary_conditions_.ids_of_type(fluid::BoundaryType::circulation);
+    if (!scene_parameters_.has("circulation"))
+      {
+        for (const auto id : circulation_ids)
+          AssertThrow(false,
+                      ExcInvalidEntry("Fluid/Boundary conditions/Boundary " + std::to_string(id) + "/Type",
+                                      "circulation",
+                                      "the scene's effects do not include circulation: add it to Scene/Effects, "
+                                      "or choose another type"));
+        return;
+      }
+    AssertThrow(!scene_parameters_.steady,
+                ExcInvalidEntry("Time stepping/Mode", "steady",
+                                "the circulation effect needs Mode = unsteady (its models have a state in time)"));
+    circulation::CirculationParameters parameters;
+    parameters.parse_parameters(scene_.prm());
+    std::set<types::boundary_id> model_ids;
+    for (const auto &[id, model] : parameters.models)
+      model_ids.insert(id);
+    AssertThrow(model_ids == circulation_ids,
+                ExcInvalidEntry("Circulation/Boundary ids",
+                                join(split_and_trim(scene_.prm().get("Circulation/Boundary ids"), ','), ", "),
+                                "it must list exactly the fluid boundaries of Type = circulation (" +
+                                  [&] {
+                                    std::vector<std::string> ids;
+                                    for (const auto id : circulation_ids)
+                                      ids.push_back(std::to_string(id));
+                                    return ids.empty() ? std::string("there are none") : join(ids, ", ");
+                                  }() +
+                                  ")"));
+    circulation_ = std::make_unique<circulation::Circulation>(parameters);
+  }
+
+  template <int dim>
+  void FluidSimulation<dim>::impose_circulation_pressures(const double t_new, const double dt)
+  {
+    if (!circulation_)
+      return;
+    for (const auto id : circulation_->boundary_ids())
+      {
+        const auto law                                 = circulation_->pressure_law(id, t_new, dt);
+        boundary_conditions_[id].external_pressure   = law.offset;
+        boundary_conditions_[id].external_resistance = law.resistance;
+      }
+  }
+
+  template <int dim>
+  std::map<types::boundary_id, double> FluidSimulation<dim>::circulation_fluxes() const
+  {
+    std::map<types::boundary_id, double> fluxes;
+    for (const auto id : circulation_->boundary_ids())
+      fluxes[id] = fluid::integrate_over_boundary(solver_->mapping(), solver_->dof_handler(), solver_->solution(), id).flux;
+    return fluxes;
+  }
+
+  template <int dim>
   BuildReport FluidSimulation<dim>::report() const
   {
     BuildReport r;
-    r.effects         = {"fluid"};
+    r.effects         = std::vector<std::string>(scene_parameters_.effects.begin(), scene_parameters_.effects.end());
     r.n_cells         = triangulation_.n_global_active_cells();
     r.n_velocity_dofs = solver_->n_velocity_dofs();
     r.n_pressure_dofs = solver_->n_pressure_dofs();
@@ -166,7 +226,7 @@ namespace valsalva
     summary.set("status", status);
     if (!error.empty())
       summary.set("error", error);
-    summary.set("effects", std::vector<std::string>{"fluid"});
+    summary.set("effects", std::vector<std::string>(scene_parameters_.effects.begin(), scene_parameters_.effects.end()));
     summary.set("dimension", static_cast<long long>(dim));
     summary.set("mpi_ranks", static_cast<long long>(Utilities::MPI::n_mpi_processes(comm_)));
     summary.set("cells", static_cast<long long>(triangulation_.n_global_active_cells()));
@@ -208,6 +268,8 @@ namespace valsalva
         summary.set("velocity_l2_error", u_error);
         summary.set("pressure_l2_error", p_error);
       }
+    if (circulation_)
+      summary.set("circulation", circulation_->summary());
     summary.write(scene_parameters_.output_directory + "/summary.json", comm_);
   }
 
@@ -230,6 +292,9 @@ namespace valsalva
                                         "max_velocity", "divergence_l2", "step_wall_time", "cells"};
     for (const auto &c : measurements_->column_names())
       columns.push_back(c);
+    if (circulation_)
+      for (const auto &c : circulation_->column_names())
+        columns.push_back(c);
     io::TimeSeriesWriter series(directory + "/timeseries.csv", columns, comm_);
 
     try
@@ -258,6 +323,11 @@ namespace valsalva
                                      double(triangulation_.n_global_active_cells())};
           const auto measured = measurements_->measure(*solver_);
           row.insert(row.end(), measured.begin(), measured.end());
+          if (circulation_)
+            {
+              const auto values = circulation_->column_values();
+              row.insert(row.end(), values.begin(), values.end());
+            }
           series.write_row(row);
           if (diagnostics_parameters_.cylinder_benchmark)
             {
@@ -296,6 +366,8 @@ namespace valsalva
             const auto   n_steps = static_cast<unsigned int>(
               std::ceil((t_end - scene_parameters_.start_time) / dt - 1e-9));
             solver_->set_time_step(dt);
+            if (circulation_)
+              circulation_->start(scene_parameters_.start_time);
             record_step(0, 0, 0.0);
             write_fields(0);
             const double loop_start = elapsed();
@@ -305,8 +377,14 @@ namespace valsalva
                 fluid::LinearSolveInfo info;
                 {
                   TimerOutput::Scope t(timer_, "fluid solve");
+                  impose_circulation_pressures(scene_parameters_.start_time + step * dt, dt);
                   info = solver_->advance(scene_parameters_.start_time + step * dt);
                 }
+                if (circulation_)
+                  {
+                    TimerOutput::Scope t(timer_, "circulation");
+                    circulation_->accept(solver_->time(), dt, circulation_fluxes());
+                  }
                 steps_taken_ = step;
                 total_linear_iterations_ += info.iterations;
                 const auto d = record_step(step, info.iterations, elapsed() - step_start);

@@ -1,4 +1,5 @@
 #include <valsalva/base/exceptions.h>
+#include <valsalva/circulation/circulation.h>
 #include <valsalva/base/parameters.h>
 #include <valsalva/fluid/adaptive_refinement.h>
 #include <valsalva/fluid/boundary_conditions.h>
@@ -25,7 +26,7 @@ namespace valsalva
 
   const std::vector<std::string> &available_effects()
   {
-    static const std::vector<std::string> effects = {"fluid"};
+    static const std::vector<std::string> effects = {"fluid", "circulation"};
     return effects;
   }
 
@@ -109,7 +110,8 @@ namespace valsalva
     prm.leave_subsection();
   }
 
-  void Scene::declare_parameters(ParameterHandler &prm, const std::vector<types::boundary_id> &boundary_ids)
+  void Scene::declare_parameters(ParameterHandler &prm, const std::vector<types::boundary_id> &boundary_ids,
+                                 const std::vector<types::boundary_id> &circulation_ids)
   {
     SceneParameters::declare_parameters(prm);
     fluid::FluidParameters::declare_parameters(prm);
@@ -122,6 +124,7 @@ namespace valsalva
     prm.leave_subsection();
     fluid::RefinementParameters<2>::declare_parameters(prm);
     DiagnosticsParameters<2>::declare_parameters(prm);
+    circulation::CirculationParameters::declare_parameters(prm, circulation_ids);
   }
 
   namespace
@@ -234,7 +237,8 @@ namespace valsalva
         const auto       &valid = d.subsections.count(join(path, "/")) ? d.subsections.at(join(path, "/")) : std::vector<std::string>();
         std::string       hint;
         if (name.rfind("Boundary ", 0) == 0)
-          hint = "\nA subsection <Boundary N> needs N listed in Fluid/Boundary conditions/Boundary ids.";
+          hint = "\nA subsection <Boundary N> needs N listed in the Boundary ids entry of its section "
+                 "(Fluid/Boundary conditions or Circulation).";
         return "There is no subsection <" + name + "> " + where + at + "." + suggestion(name, valid) +
                "\nValid subsections there: " + (valid.empty() ? std::string("none") : join(valid, ", ")) + "." + hint;
       }
@@ -244,7 +248,7 @@ namespace valsalva
   Scene::Scene()
     : prm_(std::make_unique<ParameterHandler>())
   {
-    declare_parameters(*prm_, {});
+    declare_parameters(*prm_, {}, {});
     parameters_.parse_parameters(*prm_);
   }
 
@@ -253,18 +257,19 @@ namespace valsalva
   {
     check_readable_file("scene file", filename);
     // Pass 1: which boundary ids have conditions (undeclared subsections are skipped).
-    std::vector<types::boundary_id> ids;
+    std::vector<types::boundary_id> ids, circulation_ids;
     {
       ParameterHandler first_pass;
-      declare_parameters(first_pass, {});
+      declare_parameters(first_pass, {}, {});
       first_pass.parse_input(filename, "", /*skip_undefined=*/true);
       first_pass.enter_subsection("Fluid");
       ids = fluid::BoundaryConditions<2>::read_ids(first_pass);
       first_pass.leave_subsection();
+      circulation_ids = circulation::CirculationParameters::read_ids(first_pass);
     }
     // Pass 2: everything, strictly.
     prm_ = std::make_unique<ParameterHandler>();
-    declare_parameters(*prm_, ids);
+    declare_parameters(*prm_, ids, circulation_ids);
     try
       {
         prm_->parse_input(filename);

@@ -5,14 +5,16 @@
  *   subsection Boundary conditions
  *     set Boundary ids = 0, 1, 2
  *     subsection Boundary 0
- *       set Type     = velocity        # no-slip | velocity | traction | do-nothing
+ *       set Type     = velocity        # no-slip | velocity | traction | do-nothing | circulation
  *       set Velocity = 4*y*(1-y); 0     # cm/s, function of x, y, z, t
  *     end
  *     ...
  *   end
  *
  * "traction" imposes the normal traction -P n with P an expression in dyn/cm^2 (zero tangential
- * traction); "do-nothing" is traction with P = 0. Every boundary id of the mesh needs a
+ * traction); "do-nothing" is traction with P = 0; "circulation" is traction with P set by the
+ * circulation effect's model on that id. On the three, "Tangential velocity = zero" also
+ * constrains u x n = 0 (fully developed in- and outflow, as the paper's software imposes). Every boundary id of the mesh needs a
  * condition and every condition needs a boundary id of the mesh (check_against_mesh).
  */
 #include <deal.II/base/function_parser.h>
@@ -32,7 +34,8 @@ namespace valsalva::fluid
     no_slip,
     velocity,
     traction,
-    do_nothing
+    do_nothing,
+    circulation
   };
 
   template <int dim>
@@ -45,9 +48,13 @@ namespace valsalva::fluid
     std::shared_ptr<dealii::FunctionParser<dim>> pressure;
     /// Backflow stabilisation factor beta in [0, 1] on traction and do-nothing boundaries.
     double backflow_stabilization = 0.0;
-    /// A pressure set by another effect (e.g. a Windkessel) that replaces the expression.
+    /// u x n = 0 on this (non-Dirichlet) boundary.
+    bool zero_tangential_velocity = false;
+    /// A pressure set by another effect (a Windkessel, say) that replaces the expression:
+    /// P = external_pressure + external_resistance * (flux of u.n), the second term implicit.
     bool   externally_controlled = false;
-    double external_pressure     = 0.0;
+    double external_pressure     = 0.0; ///< dyn/cm^2
+    double external_resistance   = 0.0; ///< dyn s/cm^5
 
     bool is_dirichlet() const
     {
@@ -85,6 +92,9 @@ namespace valsalva::fluid
 
     std::set<dealii::types::boundary_id> dirichlet_ids() const;
     std::set<dealii::types::boundary_id> traction_ids() const;
+    std::set<dealii::types::boundary_id> ids_of_type(const BoundaryType type) const;
+    /// Non-Dirichlet ids with zero tangential velocity.
+    std::set<dealii::types::boundary_id> tangentially_constrained_ids() const;
 
   private:
     std::map<dealii::types::boundary_id, BoundaryCondition<dim>> conditions_;

@@ -27,6 +27,7 @@
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_precondition.h>
 
+#include <map>
 #include <memory>
 
 namespace valsalva::fluid
@@ -127,6 +128,8 @@ namespace valsalva::fluid
     void make_constraints(const double time);
     void assemble_system(const BlockVector &convecting, const Linearization linearization);
     void assemble_pressure_operators();
+    /// b with b.u = int u.n over boundary @p id, condensed with the constraints.
+    dealii::TrilinosWrappers::MPI::Vector assemble_flux_functional(const dealii::types::boundary_id id) const;
     /// Solves the assembled system; @p constraints are then applied to the solution.
     /// The tolerance is the larger of the relative one and @p absolute_tolerance.
     LinearSolveInfo solve_linear(BlockVector &solution_owned, const dealii::AffineConstraints<double> &constraints,
@@ -157,6 +160,8 @@ namespace valsalva::fluid
     BlockVector system_rhs_;
     BlockVector solution_, old_solution_, older_solution_; // ghosted
     dealii::TrilinosWrappers::MPI::Vector external_force_;
+    /// Outward-flux functionals of the circulation boundaries (implicit resistances).
+    std::map<dealii::types::boundary_id, dealii::TrilinosWrappers::MPI::Vector> flux_functionals_;
 
     std::shared_ptr<dealii::FunctionParser<dim>> body_force_;
     bool has_zero_body_force_ = false; ///< skip evaluating the expression "0; 0; 0"

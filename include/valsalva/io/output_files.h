@@ -49,6 +49,7 @@ namespace valsalva::io
     JsonObject &set(const std::string &key, const std::string &value);
     JsonObject &set(const std::string &key, const JsonObject &value);
     JsonObject &set(const std::string &key, const std::vector<std::string> &values);
+    JsonObject &set(const std::string &key, const std::vector<JsonObject> &values);
     std::string str(const unsigned int indent = 0) const;
     /// Writes the object to @p filename on rank 0 of @p comm (atomically: temp file + rename).
     void write(const std::string &filename, MPI_Comm comm) const;

@@ -5,6 +5,7 @@
  * timeseries.csv every step, fluid fields every N steps, progress lines with ETA, and
  * summary.json at the end (also when the run fails, with the error).
  */
+#include <valsalva/circulation/circulation.h>
 #include <valsalva/fluid/adaptive_refinement.h>
 #include <valsalva/fluid/mesh.h>
 #include <valsalva/fluid/navier_stokes.h>
@@ -42,6 +43,11 @@ namespace valsalva
 
   private:
     void        refine_initial_regions();
+    /// The circulation models, if the scene has the effect (checked against the fluid's ids).
+    void        build_circulation();
+    /// Sets the pressure laws of the circulation boundaries for the step to @p t_new.
+    void        impose_circulation_pressures(const double t_new, const double dt);
+    std::map<dealii::types::boundary_id, double> circulation_fluxes() const;
     void        write_fields(const unsigned int step);
     void        write_summary(const std::string &status, const std::string &error) const;
 
@@ -57,6 +63,7 @@ namespace valsalva
     dealii::parallel::distributed::Triangulation<dim> triangulation_;
     std::unique_ptr<fluid::NavierStokes<dim>>    solver_;
     std::unique_ptr<FluidMeasurements<dim>>      measurements_;
+    std::unique_ptr<circulation::Circulation>    circulation_; ///< only with the circulation effect
     mutable dealii::TimerOutput                  timer_;
 
     // Results gathered for the summary.

@@ -54,9 +54,11 @@ namespace valsalva
     /// Reads and validates @p filename; throws with a message naming file, line and entry.
     explicit Scene(const std::string &filename);
 
-    /// Declares every entry of every effect (boundary subsections for @p boundary_ids).
+    /// Declares every entry of every effect (fluid boundary subsections for @p boundary_ids,
+    /// circulation model subsections for @p circulation_ids).
     static void declare_parameters(dealii::ParameterHandler                      &prm,
-                                   const std::vector<dealii::types::boundary_id> &boundary_ids);
+                                   const std::vector<dealii::types::boundary_id> &boundary_ids,
+                                   const std::vector<dealii::types::boundary_id> &circulation_ids);
 
     dealii::ParameterHandler &prm() { return *prm_; }
     const SceneParameters    &parameters() const { return parameters_; }
