@@ -4,11 +4,14 @@
 #include <valsalva/scene/command_line.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
 
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <vector>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -36,11 +39,30 @@ namespace valsalva::testing
     return s.str();
   }
 
-  /// The text of a scene shipped in prm/, with the output folder redirected to @p output.
+  /// The text of a scene shipped in prm/, with the output folder redirected to @p output and
+  /// the data files it names (data/...) found in the source tree.
   inline std::string shipped_scene(const std::string &relative_path, const std::string &output)
   {
     std::string text = read_file(std::string(VALSALVA_SOURCE_DIR) + "/" + relative_path);
+    text = std::regex_replace(text, std::regex("(set [A-Za-z ]*file *= *)data/"), "$1" + std::string(VALSALVA_SOURCE_DIR) + "/data/");
     return std::regex_replace(text, std::regex("set Output directory *= *[^\n]*"), "set Output directory = " + output);
+  }
+
+  /// The columns of a CSV file with a header line, by name.
+  inline std::map<std::string, std::vector<double>> read_csv_columns(const std::string &file_name)
+  {
+    std::istringstream                         lines(read_file(file_name));
+    std::string                                line;
+    std::getline(lines, line);
+    const auto                                 names = dealii::Utilities::split_string_list(line, ',');
+    std::map<std::string, std::vector<double>> columns;
+    while (std::getline(lines, line))
+      {
+        const auto values = dealii::Utilities::split_string_list(line, ',');
+        for (unsigned int i = 0; i < names.size() && i < values.size(); ++i)
+          columns[names[i]].push_back(std::stod(values[i]));
+      }
+    return columns;
   }
 
   struct RunResult

@@ -22,6 +22,12 @@ namespace valsalva::circulation
     , resistance_(resistance)
   {}
 
+  void PressureSource::start(const double t0)
+  {
+    source_pressure_  = unit_ * waveform_->value(t0);
+    imposed_pressure_ = ramp(t0) * source_pressure_;
+  }
+
   PressureLaw PressureSource::pressure_law(const double t_new, const double, const bool implicit) const
   {
     // P_in = P_LV - R_src Q_in = P_LV + R_src Q (Q outward).

@@ -174,6 +174,7 @@ namespace valsalva::circulation
   {
     for (auto &[id, model] : models_)
       {
+        model->start(t0);
         const auto values = model->quantity_values();
         statistics_.at(id).add(t0, values[model->flow_index()], values[model->pressure_index()]);
       }

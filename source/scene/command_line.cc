@@ -1,4 +1,5 @@
 #include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
 #include <valsalva/scene/command_line.h>
 #include <valsalva/scene/fluid_simulation.h>
 #include <valsalva/scene/scene.h>
@@ -26,11 +27,11 @@ namespace valsalva
       ConditionalOStream log(out, Utilities::MPI::this_mpi_process(comm) == 0);
       const auto        &p = scene.parameters();
       log << "Scene " << scene.filename() << " (" << dim << "d)" << std::endl;
-      std::string off;
+      std::vector<std::string> on, off;
       for (const auto &e : known_effects())
-        if (!p.has(e))
-          off += (off.empty() ? "" : ", ") + e;
-      log << "Effects on: fluid; off (not built): " << (off.empty() ? "none" : off) << std::endl;
+        (p.has(e) ? on : off).push_back(e);
+      log << "Effects on: " << join(on, ", ") << "; off (not built): " << (off.empty() ? "none" : join(off, ", "))
+          << std::endl;
       FluidSimulation<dim> simulation(scene, comm, out);
       if (dry_run)
         {

@@ -99,6 +99,30 @@ int main(int argc, char **argv)
   expect_failure("unknown generator", replace(good_scene, "hyper_rectangle", "hyper_rectangel"), {"Generator", "hyper_rectangel"});
   expect_failure("effect not available", replace(good_scene, "set Output directory", "set Effects = fluid, structure\n  set Output directory"),
                  {"Effects", "structure"});
+  // Circulation: boundary 1 of the good scene becomes an outlet with a Windkessel.
+  const std::string circulation_boundary = replace(good_scene, "set Type = do-nothing", "set Type = circulation");
+  const std::string circulation_scene =
+    replace(circulation_boundary, "set Output directory", "set Effects = fluid, circulation\n  set Output directory") +
+    "subsection Circulation\n  set Boundary ids = 1\n  subsection Boundary 1\n    set Model = windkessel\n  end\nend\n";
+  {
+    const auto result = run_scene(circulation_scene, "bad_input.prm", {"--dry-run"});
+    out() << "the circulation scene: exit status " << result.status << std::endl;
+  }
+  expect_failure("circulation boundary without the effect", circulation_boundary, {"Boundary 1/Type", "circulation", "Effects"});
+  expect_failure("circulation model on a boundary of another type",
+                 replace(circulation_scene, "set Boundary ids = 1", "set Boundary ids = 1, 0") +
+                   "subsection Circulation\n  subsection Boundary 0\n    set Model = windkessel\n  end\nend\n",
+                 {"Circulation/Boundary ids", "0, 1", "Type = circulation (1)"});
+  expect_failure("missing waveform file",
+                 replace(circulation_scene, "set Model = windkessel", "set Model = source\n    set Waveform file = no_such_waveform.csv"),
+                 {"Circulation/Boundary 1/Waveform file", "no_such_waveform.csv"});
+  if (is_root())
+    std::ofstream("bad_waveform.csv") << "time, p\n0, 1\n0.5 two\n";
+  expect_failure("unreadable waveform line",
+                 replace(circulation_scene, "set Model = windkessel", "set Model = source\n    set Waveform file = bad_waveform.csv"),
+                 {"bad_waveform.csv", "line 3", "time, value"});
+  expect_failure("negative compliance", replace(circulation_scene, "set Model = windkessel", "set Model = windkessel\n    set Compliance = -1"),
+                 {"Compliance", "-1"});
   {
     std::ostringstream log, errors;
     const int          status = valsalva::run_arguments({"--dry-run", "no_such_scene.prm"}, log, errors);

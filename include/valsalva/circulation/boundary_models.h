@@ -28,6 +28,8 @@ namespace valsalva::circulation
     {}
     virtual ~BoundaryModel() = default;
 
+    /// The state at the start time @p t0, with the fluid at rest.
+    virtual void start(const double t0) { (void)t0; }
     /// The pressure (dyn/cm^2) to impose during the step to @p t_new.
     virtual PressureLaw pressure_law(const double t_new, const double dt, const bool implicit) const = 0;
     /// Ends the step: the outward flux at @p t_new under the law last returned.
@@ -57,6 +59,7 @@ namespace valsalva::circulation
     /// @p resistance in dyn s/cm^5.
     PressureSource(std::unique_ptr<Waveform> waveform, const double unit, const double resistance,
                    const double ramp_time);
+    void                     start(const double t0) override;
     PressureLaw              pressure_law(const double t_new, const double dt, const bool implicit) const override;
     void                     accept(const double t_new, const double dt, const double flux) override;
     std::vector<std::string> quantity_names() const override { return {"P_LV", "P_in", "Q_in"}; }
