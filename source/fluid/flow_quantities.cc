@@ -30,10 +30,12 @@ namespace valsalva::fluid
           fe_values.reinit(cell);
           fe_values[velocities].get_function_values(solution, u);
           fe_values[velocities].get_function_divergences(solution, div_u);
+          const double shortest_edge = cell->minimum_vertex_distance();
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
               d.kinetic_energy += 0.5 * density * u[q].norm_square() * fe_values.JxW(q);
               d.max_velocity = std::max(d.max_velocity, u[q].norm());
+              d.max_speed_per_length = std::max(d.max_speed_per_length, u[q].norm() / shortest_edge);
               div_squared += div_u[q] * div_u[q] * fe_values.JxW(q);
               d.volume += fe_values.JxW(q);
             }
@@ -41,6 +43,7 @@ namespace valsalva::fluid
     const MPI_Comm comm = dof_handler.get_communicator();
     d.kinetic_energy    = Utilities::MPI::sum(d.kinetic_energy, comm);
     d.max_velocity      = Utilities::MPI::max(d.max_velocity, comm);
+    d.max_speed_per_length = Utilities::MPI::max(d.max_speed_per_length, comm);
     d.divergence_l2     = std::sqrt(Utilities::MPI::sum(div_squared, comm));
     d.volume            = Utilities::MPI::sum(d.volume, comm);
     return d;

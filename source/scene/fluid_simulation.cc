@@ -289,7 +289,7 @@ namespace valsalva
       }
 
     std::vector<std::string> columns = {"step", "time", "dt", "linear_iterations", "kinetic_energy",
-                                        "max_velocity", "divergence_l2", "step_wall_time", "cells"};
+                                        "max_velocity", "divergence_l2", "step_wall_time", "cells", "cfl"};
     for (const auto &c : measurements_->column_names())
       columns.push_back(c);
     if (circulation_)
@@ -318,9 +318,21 @@ namespace valsalva
                       ExcSceneError("The fluid solution is not finite (NaN or Inf) at step " + std::to_string(step) +
                                     ", time " + std::to_string(solver_->time()) +
                                     " s. The time step is probably too large for this mesh and flow."));
+          // Cell CFL number: the BDF2 scheme with extrapolated convection loses accuracy (and the
+          // 2D-2 benchmark its smoothness) once it is well above 1; see doc/fluid.md.
+          const double cfl = scene_parameters_.steady ? 0.0 : solver_->time_step() * d.max_speed_per_length;
+          if (cfl > 1 && !cfl_warning_given_)
+            {
+              std::ostringstream warning;
+              warning << "Warning: the cell CFL number reached " << std::setprecision(3) << cfl << " at step " << step
+                      << " (t = " << solver_->time() << " s); above about 1 the time discretisation loses "
+                      << "accuracy. Consider a smaller Time stepping/Time step.";
+              log_ << warning.str() << std::endl;
+              cfl_warning_given_ = true;
+            }
           std::vector<double> row = {double(step), solver_->time(), scene_parameters_.steady ? 0.0 : solver_->time_step(),
                                      double(iterations), d.kinetic_energy, d.max_velocity, d.divergence_l2, step_time,
-                                     double(triangulation_.n_global_active_cells())};
+                                     double(triangulation_.n_global_active_cells()), cfl};
           const auto measured = measurements_->measure(*solver_);
           row.insert(row.end(), measured.begin(), measured.end());
           if (circulation_)

@@ -53,19 +53,10 @@ end
 )";
   const auto result = run_scene(scene, "poiseuille.prm");
   out() << "exit status " << result.status << std::endl;
-  const std::string csv = read_file("poiseuille_output/timeseries.csv");
-  // Last line, columns after the standard ones: flux_0, flux_1, mean_pressure_0, mean_pressure_1.
-  std::istringstream lines(csv);
-  std::string        header, row;
-  std::getline(lines, header);
-  std::getline(lines, row);
-  std::vector<double> values;
-  for (const auto &v : dealii::Utilities::split_string_list(row, ','))
-    values.push_back(std::stod(v));
-  const unsigned int first = 9;
-  check_range("inflow through boundary 0 (-Q)", values[first], -0.5 - 1e-8, -0.5 + 1e-8);
-  check_range("outflow through boundary 1 (Q)", values[first + 1], 0.5 - 1e-8, 0.5 + 1e-8);
-  check_range("mean pressure at the inlet", values[first + 2], 12 - 1e-7, 12 + 1e-7);
-  check_range("mean pressure at the outlet", values[first + 3], -1e-7, 1e-7);
+  auto csv = read_csv_columns("poiseuille_output/timeseries.csv");
+  check_range("inflow through boundary 0 (-Q)", csv["flux_0"].back(), -0.5 - 1e-8, -0.5 + 1e-8);
+  check_range("outflow through boundary 1 (Q)", csv["flux_1"].back(), 0.5 - 1e-8, 0.5 + 1e-8);
+  check_range("mean pressure at the inlet", csv["mean_pressure_0"].back(), 12 - 1e-7, 12 + 1e-7);
+  check_range("mean pressure at the outlet", csv["mean_pressure_1"].back(), -1e-7, 1e-7);
   check_range("velocity L2 error", summary_value("poiseuille_output/summary.json", "velocity_l2_error"), 0, 1e-8);
 }

@@ -14,6 +14,8 @@ namespace valsalva::fluid
   {
     double kinetic_energy = 0; ///< 1/2 rho int |u|^2 (erg, or erg/cm in 2D)
     double max_velocity   = 0; ///< max |u| over the quadrature points (cm/s)
+    /// max over cells of max |u| / (shortest edge of the cell), 1/s: times dt, the cell CFL number
+    double max_speed_per_length = 0;
     double divergence_l2  = 0; ///< || div u ||_L2
     double volume         = 0; ///< measure of the domain
   };

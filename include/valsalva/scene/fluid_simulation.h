@@ -68,6 +68,7 @@ namespace valsalva
 
     // Results gathered for the summary.
     unsigned int        steps_taken_ = 0;
+    bool                cfl_warning_given_ = false;
     unsigned int        total_linear_iterations_ = 0;
     double              wall_time_ = 0;
     std::vector<double> times_, drag_, lift_;

@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""Average GMRES iterations per time step of the block preconditioner against mesh and dt.
+
+Runs prm/benchmarks/cylinder_2d2.prm (Schaefer-Turek 2D-2, Q2/Q1, Re 100) for 40 steps from
+rest at 1, 2 and 3 global refinements and dt = 0.01, 0.005, 0.0025, 0.00125, with the shipped
+solver settings (AMG with ILU smoothing on the velocity block, Cahouet-Chabard Schur complement,
+preconditioner rebuilt every 10 steps or when the iterations double). Reports the average
+iterations per step and the largest cell CFL number of each run.
+
+    bench/preconditioner_iterations.py       (from the repository root, after scripts/setup)
+
+Writes doc/preconditioner-iterations.md.
+"""
+import csv
+import json
+import re
+import subprocess
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+VALSALVA = ROOT / "build" / "app" / "valsalva"
+WORK = ROOT / "output" / "bench_preconditioner"
+STEPS = 40
+
+
+def run(refinements, dt):
+    name = f"r{refinements}_dt{dt}"
+    text = (ROOT / "prm/benchmarks/cylinder_2d2.prm").read_text()
+    text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
+    text = re.sub(r"set Global refinements *=.*", f"set Global refinements = {refinements}", text)
+    text = re.sub(r"set Time step *=.*", f"set Time step  = {dt}", text)
+    text = re.sub(r"set End time *=.*", f"set End time   = {STEPS * dt}", text)
+    text = re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
+    scene = WORK / f"{name}.prm"
+    scene.write_text(text)
+    subprocess.run([str(VALSALVA), str(scene)], check=True, stdout=subprocess.DEVNULL)
+    summary = json.loads((WORK / name / "summary.json").read_text())
+    with open(WORK / name / "timeseries.csv") as f:
+        cfl = max(float(r["cfl"]) for r in csv.DictReader(f))
+    return summary["dofs"], summary["average_linear_iterations"], cfl
+
+
+def main():
+    WORK.mkdir(parents=True, exist_ok=True)
+    dts = [0.01, 0.005, 0.0025, 0.00125]
+    lines = ["| refinements | DoFs | " + " | ".join(f"dt = {dt}" for dt in dts) + " |",
+             "|---|---|" + "---|" * len(dts)]
+    for r in (1, 2, 3):
+        cells = []
+        dofs = 0
+        for dt in dts:
+            dofs, iterations, cfl = run(r, dt)
+            cells.append(f"{iterations:.1f} (CFL {cfl:.2f})")
+            print(r, dt, dofs, iterations, cfl, flush=True)
+        lines.append(f"| {r} | {dofs} | " + " | ".join(cells) + " |")
+    (ROOT / "doc" / "preconditioner-iterations.md").write_text(
+        "# Block preconditioner: GMRES iterations per time step\n\n"
+        f"Produced by `bench/preconditioner_iterations.py`: Schaefer-Turek 2D-2 (Re 100), Q2/Q1, "
+        f"{STEPS} steps from rest, 1 MPI rank, relative tolerance 1e-8. Each entry: average GMRES "
+        "iterations per step (largest cell CFL number of the run).\n\n" + "\n".join(lines) + "\n")
+    print(f"wrote {ROOT / 'doc' / 'preconditioner-iterations.md'}")
+
+
+if __name__ == "__main__":
+    main()
