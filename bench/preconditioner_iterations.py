@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Average GMRES iterations per time step of the block preconditioner against mesh and dt.
 
-Runs prm/benchmarks/cylinder_2d2.prm (Schaefer-Turek 2D-2, Q2/Q1, Re 100) for 40 steps from
+Runs prm/benchmarks/cylinder_2d2.prm (Schaefer-Turek 2D-2, Re 100) with Q2/Q1 for 40 steps from
 rest at 1, 2 and 3 global refinements and dt = 0.01, 0.005, 0.0025, 0.00125, with the shipped
 solver settings (AMG with ILU smoothing on the velocity block, Cahouet-Chabard Schur complement,
 preconditioner rebuilt every 10 steps or when the iterations double). Reports the average
@@ -31,13 +31,14 @@ def run(refinements, dt):
     text = re.sub(r"set Time step *=.*", f"set Time step  = {dt}", text)
     text = re.sub(r"set End time *=.*", f"set End time   = {STEPS * dt}", text)
     text = re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
+    text = re.sub(r"set Velocity degree *=.*", "set Velocity degree = 2", text)
     scene = WORK / f"{name}.prm"
     scene.write_text(text)
     subprocess.run([str(VALSALVA), str(scene)], check=True, stdout=subprocess.DEVNULL)
     summary = json.loads((WORK / name / "summary.json").read_text())
     with open(WORK / name / "timeseries.csv") as f:
         cfl = max(float(r["cfl"]) for r in csv.DictReader(f))
-    return summary["dofs"], summary["average_linear_iterations"], cfl
+    return summary["dofs"], summary["average_linear_iterations"], cfl, summary["robust_preconditioner_fallbacks"]
 
 
 def main():
@@ -49,15 +50,17 @@ def main():
         cells = []
         dofs = 0
         for dt in dts:
-            dofs, iterations, cfl = run(r, dt)
-            cells.append(f"{iterations:.1f} (CFL {cfl:.2f})")
-            print(r, dt, dofs, iterations, cfl, flush=True)
+            dofs, iterations, cfl, fallbacks = run(r, dt)
+            cells.append(f"{iterations:.1f} (CFL {cfl:.2f}" + (f", {fallbacks} fallbacks)" if fallbacks else ")"))
+            print(r, dt, dofs, iterations, cfl, fallbacks, flush=True)
         lines.append(f"| {r} | {dofs} | " + " | ".join(cells) + " |")
     (ROOT / "doc" / "preconditioner-iterations.md").write_text(
         "# Block preconditioner: GMRES iterations per time step\n\n"
         f"Produced by `bench/preconditioner_iterations.py`: Schaefer-Turek 2D-2 (Re 100), Q2/Q1, "
         f"{STEPS} steps from rest, 1 MPI rank, relative tolerance 1e-8. Each entry: average GMRES "
-        "iterations per step (largest cell CFL number of the run).\n\n" + "\n".join(lines) + "\n")
+        "iterations per step (largest cell CFL number of the run; solves that failed within 200 "
+        "iterations with ILU(0) smoothing and were redone with exact local smoothing, if any). The "
+        "iterations of a failed first attempt are not counted.\n\n" + "\n".join(lines) + "\n")
     print(f"wrote {ROOT / 'doc' / 'preconditioner-iterations.md'}")
 
 

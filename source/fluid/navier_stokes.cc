@@ -144,8 +144,12 @@ namespace valsalva::fluid
   class VelocityBlockPreconditioner
   {
   public:
-    void initialize_amg(const TrilinosWrappers::SparseMatrix &A, const std::vector<std::vector<bool>> &constant_modes)
+    /// @p exact_local_smoother: smooth with an exact LU of each rank's block instead of ILU(0);
+    /// several times slower per cycle, but robust at cell CFL numbers well above 1.
+    void initialize_amg(const TrilinosWrappers::SparseMatrix &A, const std::vector<std::vector<bool>> &constant_modes,
+                        const bool exact_local_smoother)
     {
+      robust_ = exact_local_smoother;
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.constant_modes        = constant_modes;
       data.elliptic              = true;
@@ -158,9 +162,8 @@ namespace valsalva::fluid
       data.smoother_type = "IFPACK";
       Teuchos::ParameterList list;
       data.set_parameters(list, null_space_, A);
-      // Without this ML's IFPACK smoother defaults to "Amesos", an exact sparse LU of each
-      // rank's block: robust but several times slower per cycle, and not scalable.
-      list.set("smoother: ifpack type", std::string("ILU"));
+      // Left unset, ML's IFPACK smoother is "Amesos", an exact sparse LU of each rank's block.
+      list.set("smoother: ifpack type", std::string(exact_local_smoother ? "Amesos" : "ILU"));
       list.set("smoother: ifpack level-of-fill", 0.0);
       amg_ = std::make_unique<TrilinosWrappers::PreconditionAMG>();
       amg_->initialize(A, list);
@@ -173,6 +176,9 @@ namespace valsalva::fluid
       direct_->initialize(A);
     }
 
+    /// Whether a more robust version of this preconditioner exists (AMG with ILU smoothing).
+    bool can_be_made_robust() const { return amg_ && !robust_; }
+
     void vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
     {
       if (amg_)
@@ -183,6 +189,7 @@ namespace valsalva::fluid
 
   private:
     std::unique_ptr<Epetra_MultiVector>                null_space_; // ML keeps a view of it
+    bool                                               robust_ = false;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg_;
     std::unique_ptr<SolverControl>                     control_;
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct_;
@@ -677,6 +684,31 @@ namespace valsalva::fluid
   }
 
   template <int dim>
+  void NavierStokes<dim>::rebuild_velocity_preconditioner(const bool robust)
+  {
+    velocity_preconditioner_.reset();
+    velocity_preconditioner_ = std::make_unique<VelocityBlockPreconditioner>();
+    if (parameters_.velocity_solver == "direct" || (parameters_.velocity_solver == "automatic" && steady_ && dim == 2))
+      velocity_preconditioner_->initialize_direct(system_matrix_.block(0, 0));
+    else
+      {
+        // Constant modes of the velocity block, indexed like its locally owned rows.
+        const IndexSet                &velocity_rows = owned_partitioning_[0];
+        std::vector<std::vector<bool>> constant_modes(dim, std::vector<bool>(velocity_rows.n_elements(), false));
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            ComponentMask mask(dim + 1, false);
+            mask.set(c, true);
+            for (const auto i : DoFTools::extract_dofs(dof_handler_, mask))
+              if (velocity_rows.is_element(i))
+                constant_modes[c][velocity_rows.index_within_set(i)] = true;
+          }
+        velocity_preconditioner_->initialize_amg(system_matrix_.block(0, 0), constant_modes, robust);
+      }
+    solves_since_preconditioner_ = 0;
+  }
+
+  template <int dim>
   LinearSolveInfo NavierStokes<dim>::solve_linear(BlockVector                     &x,
                                                   const AffineConstraints<double> &constraints,
                                                   const double                     absolute_tolerance)
@@ -686,64 +718,55 @@ namespace valsalva::fluid
     const bool stale = solves_since_preconditioner_ >= parameters_.preconditioner_refresh ||
                        last_iterations_ > 2 * std::max(iterations_after_rebuild_, 5u);
     if (!velocity_preconditioner_ || steady_ || stale)
-      {
-        velocity_preconditioner_.reset();
-        velocity_preconditioner_ = std::make_unique<VelocityBlockPreconditioner>();
-        if (parameters_.velocity_solver == "direct" ||
-            (parameters_.velocity_solver == "automatic" && steady_ && dim == 2))
-          velocity_preconditioner_->initialize_direct(system_matrix_.block(0, 0));
-        else
-          {
-            // Constant modes of the velocity block, indexed like its locally owned rows.
-            const IndexSet &velocity_rows = owned_partitioning_[0];
-            std::vector<std::vector<bool>> constant_modes(dim, std::vector<bool>(velocity_rows.n_elements(), false));
-            for (unsigned int c = 0; c < dim; ++c)
-              {
-                ComponentMask mask(dim + 1, false);
-                mask.set(c, true);
-                for (const auto i : DoFTools::extract_dofs(dof_handler_, mask))
-                  if (velocity_rows.is_element(i))
-                    constant_modes[c][velocity_rows.index_within_set(i)] = true;
-              }
-            velocity_preconditioner_->initialize_amg(system_matrix_.block(0, 0), constant_modes);
-          }
-        solves_since_preconditioner_ = 0;
-      }
+      rebuild_velocity_preconditioner(false);
     const bool rebuilt = solves_since_preconditioner_ == 0;
     ++solves_since_preconditioner_;
 
     const double mass_factor = steady_ ? 0.0 : parameters_.density * bdf_alpha0_ / dt_;
-    const BlockSchurPreconditioner preconditioner(system_matrix_,
-                                                  *velocity_preconditioner_,
-                                                  *pressure_mass_jacobi_,
-                                                  pressure_laplace_amg_.get(),
-                                                  parameters_.viscosity + parameters_.grad_div,
-                                                  mass_factor);
-    const double rhs_norm = system_rhs_.l2_norm();
-    SolverControl control(parameters_.linear_max_iterations,
-                          std::max({parameters_.linear_tolerance * rhs_norm, absolute_tolerance, 1e-300}));
-    SolverGMRES<BlockVector> gmres(control, SolverGMRES<BlockVector>::AdditionalData(200, true));
-    try
+    SystemWithResistances system(system_matrix_);
+    for (const auto &[id, functional] : flux_functionals_)
+      if (const double r = boundary_conditions_[id].external_resistance; r > 0)
+        system.add(r, functional);
+    const double rhs_norm  = system_rhs_.l2_norm();
+    const double tolerance = std::max({parameters_.linear_tolerance * rhs_norm, absolute_tolerance, 1e-300});
+    const BlockVector initial_guess = x;
+    // With ILU smoothing, give GMRES a limited budget first; if it fails, rebuild the AMG with
+    // exact local smoothing and solve again from the same initial guess.
+    const bool   fallback_possible = velocity_preconditioner_->can_be_made_robust();
+    const auto   budget = fallback_possible ? std::min(parameters_.linear_max_iterations, 200u) : parameters_.linear_max_iterations;
+    SolverControl control(budget, tolerance);
+    for (unsigned int attempt = 0;; ++attempt)
       {
-        SystemWithResistances system(system_matrix_);
-        for (const auto &[id, functional] : flux_functionals_)
-          if (const double r = boundary_conditions_[id].external_resistance; r > 0)
-            system.add(r, functional);
-        gmres.solve(system, x, system_rhs_, preconditioner);
-      }
-    catch (SolverControl::NoConvergence &e)
-      {
-        auto scientific = [](const double x) {
-          std::ostringstream s;
-          s << std::scientific << std::setprecision(3) << x;
-          return s.str();
-        };
-        AssertThrow(false,
-                    ExcSceneError("The fluid's linear solver diverged: GMRES did not reach the tolerance "
-                                  "in " + std::to_string(e.last_step) + " iterations (residual " +
-                                  scientific(e.last_residual) + ", target " +
-                                  scientific(control.tolerance()) +
-                                  "). Try a smaller time step, or raise Fluid/Linear solver/Maximum iterations."));
+        const BlockSchurPreconditioner preconditioner(system_matrix_, *velocity_preconditioner_, *pressure_mass_jacobi_,
+                                                      pressure_laplace_amg_.get(),
+                                                      parameters_.viscosity + parameters_.grad_div, mass_factor);
+        SolverGMRES<BlockVector> gmres(control, SolverGMRES<BlockVector>::AdditionalData(200, true));
+        try
+          {
+            gmres.solve(system, x, system_rhs_, preconditioner);
+            break;
+          }
+        catch (SolverControl::NoConvergence &e)
+          {
+            if (attempt == 0 && velocity_preconditioner_->can_be_made_robust())
+              {
+                ++robust_fallbacks_;
+                rebuild_velocity_preconditioner(true);
+                x = initial_guess;
+                control.set_max_steps(parameters_.linear_max_iterations);
+                continue;
+              }
+            auto scientific = [](const double v) {
+              std::ostringstream text;
+              text << std::scientific << std::setprecision(3) << v;
+              return text.str();
+            };
+            AssertThrow(false,
+                        ExcSceneError("The fluid's linear solver diverged: GMRES did not reach the tolerance "
+                                      "in " + std::to_string(e.last_step) + " iterations (residual " +
+                                      scientific(e.last_residual) + ", target " + scientific(control.tolerance()) +
+                                      "). Try a smaller time step, or raise Fluid/Linear solver/Maximum iterations."));
+          }
       }
     last_iterations_ = control.last_step();
     if (rebuilt)

@@ -237,6 +237,7 @@ namespace valsalva
     summary.set("linear_iterations", static_cast<long long>(total_linear_iterations_));
     summary.set("average_linear_iterations",
                 steps_taken_ > 0 ? double(total_linear_iterations_) / steps_taken_ : 0.0);
+    summary.set("robust_preconditioner_fallbacks", static_cast<long long>(solver_->robust_fallbacks()));
     summary.set("final_time", solver_->time());
     summary.set("wall_time", wall_time_);
     io::JsonObject phases;

@@ -116,6 +116,9 @@ namespace valsalva::fluid
     dealii::types::global_dof_index n_velocity_dofs() const { return n_u_; }
     dealii::types::global_dof_index n_pressure_dofs() const { return n_p_; }
     MPI_Comm communicator() const { return triangulation_.get_communicator(); }
+    /// How many linear solves so far failed with ILU smoothing and were redone with exact local
+    /// smoothing (reported in summary.json).
+    unsigned int robust_fallbacks() const { return robust_fallbacks_; }
 
   private:
     enum class Linearization
@@ -126,6 +129,9 @@ namespace valsalva::fluid
     };
 
     void make_constraints(const double time);
+    /// A new velocity-block preconditioner for the current matrix; @p robust: AMG with exact
+    /// local smoothing instead of ILU(0).
+    void rebuild_velocity_preconditioner(const bool robust);
     void assemble_system(const BlockVector &convecting, const Linearization linearization);
     void assemble_pressure_operators();
     /// b with b.u = int u.n over boundary @p id, condensed with the constraints.
@@ -171,6 +177,7 @@ namespace valsalva::fluid
     unsigned int solves_since_preconditioner_ = 0;
     unsigned int iterations_after_rebuild_    = 0; ///< GMRES iterations of the first solve after a rebuild
     unsigned int last_iterations_             = 0;
+    unsigned int robust_fallbacks_            = 0; ///< solves that needed the robust smoother
     bool         pressure_operators_valid_    = false;
 
     double       time_          = 0;
