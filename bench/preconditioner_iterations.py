@@ -34,11 +34,12 @@ def run(refinements, dt):
     text = re.sub(r"set Velocity degree *=.*", "set Velocity degree = 2", text)
     scene = WORK / f"{name}.prm"
     scene.write_text(text)
-    subprocess.run([str(VALSALVA), str(scene)], check=True, stdout=subprocess.DEVNULL)
+    status = subprocess.run([str(VALSALVA), str(scene)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
     summary = json.loads((WORK / name / "summary.json").read_text())
     with open(WORK / name / "timeseries.csv") as f:
         cfl = max(float(r["cfl"]) for r in csv.DictReader(f))
-    return summary["dofs"], summary["average_linear_iterations"], cfl, summary["robust_preconditioner_fallbacks"]
+    iterations = summary["average_linear_iterations"] if status == 0 else None
+    return summary["dofs"], iterations, cfl, summary["robust_preconditioner_fallbacks"]
 
 
 def main():
@@ -51,7 +52,8 @@ def main():
         dofs = 0
         for dt in dts:
             dofs, iterations, cfl, fallbacks = run(r, dt)
-            cells.append(f"{iterations:.1f} (CFL {cfl:.2f}" + (f", {fallbacks} fallbacks)" if fallbacks else ")"))
+            text = "diverged" if iterations is None else f"{iterations:.1f}"
+            cells.append(f"{text} (CFL {cfl:.2f}" + (f", {fallbacks} fallbacks)" if fallbacks else ")"))
             print(r, dt, dofs, iterations, cfl, fallbacks, flush=True)
         lines.append(f"| {r} | {dofs} | " + " | ".join(cells) + " |")
     (ROOT / "doc" / "preconditioner-iterations.md").write_text(
@@ -60,7 +62,8 @@ def main():
         f"{STEPS} steps from rest, 1 MPI rank, relative tolerance 1e-8. Each entry: average GMRES "
         "iterations per step (largest cell CFL number of the run; solves that failed within 200 "
         "iterations with ILU(0) smoothing and were redone with exact local smoothing, if any). The "
-        "iterations of a failed first attempt are not counted.\n\n" + "\n".join(lines) + "\n")
+        "iterations of a failed first attempt are not counted. \"diverged\": GMRES failed with both "
+        "smoothers; the CFL number is then the largest reached before the failure.\n\n" + "\n".join(lines) + "\n")
     print(f"wrote {ROOT / 'doc' / 'preconditioner-iterations.md'}")
 
 

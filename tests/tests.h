@@ -89,6 +89,17 @@ namespace valsalva::testing
     return r;
   }
 
+  /// Runs @p prm_text (see run_scene) and writes its exit status to the output file; a failure's
+  /// message goes to std::cerr for the log.
+  inline RunResult run_scene_reporting_status(const std::string &prm_text, const std::string &file_name)
+  {
+    const RunResult result = run_scene(prm_text, file_name);
+    out() << "exit status " << result.status << std::endl;
+    if (result.status != 0 && is_root())
+      std::cerr << result.errors << std::endl;
+    return result;
+  }
+
   /// A number from a flat key of summary.json (NaN if absent).
   inline double summary_value(const std::string &summary_file, const std::string &key)
   {

@@ -16,8 +16,6 @@ namespace valsalva::circulation
     {
       return "Boundary " + std::to_string(id);
     }
-    /// mmHg s/ml -> dyn s/cm^5
-    double resistance_to_cgs(const double r) { return r * units::mmHg / units::ml; }
   } // namespace
 
   std::unique_ptr<BoundaryModel> BoundaryModelParameters::make_model() const
@@ -87,10 +85,10 @@ namespace valsalva::circulation
           m.waveform.parse_parameters(prm, path);
         const std::string unit = prm.get("Waveform unit");
         m.pressure_unit = unit == "mmHg" ? units::mmHg : unit == "kPa" ? units::kPa : 1.0;
-        m.source_resistance         = resistance_to_cgs(prm.get_double("Source resistance"));
-        m.characteristic_resistance = resistance_to_cgs(prm.get_double("Characteristic resistance"));
-        m.peripheral_resistance     = resistance_to_cgs(prm.get_double("Peripheral resistance"));
-        m.compliance                = prm.get_double("Compliance") * units::ml / units::mmHg;
+        m.source_resistance         = units::resistance_to_cgs(prm.get_double("Source resistance"));
+        m.characteristic_resistance = units::resistance_to_cgs(prm.get_double("Characteristic resistance"));
+        m.peripheral_resistance     = units::resistance_to_cgs(prm.get_double("Peripheral resistance"));
+        m.compliance                = units::compliance_to_cgs(prm.get_double("Compliance"));
         m.initial_pressure          = units::mmHg_to_cgs(prm.get_double("Initial pressure"));
         m.distal_pressure           = units::mmHg_to_cgs(prm.get_double("Distal pressure"));
         m.ramp_time                 = prm.get_double("Ramp time");

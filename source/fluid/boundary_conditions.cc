@@ -212,43 +212,38 @@ namespace valsalva::fluid
   }
 
   template <int dim>
-  std::set<types::boundary_id> BoundaryConditions<dim>::dirichlet_ids() const
+  std::set<types::boundary_id>
+  BoundaryConditions<dim>::ids_where(const std::function<bool(const BoundaryCondition<dim> &)> &predicate) const
   {
     std::set<types::boundary_id> ids;
     for (const auto &[id, bc] : conditions_)
-      if (bc.is_dirichlet())
+      if (predicate(bc))
         ids.insert(id);
     return ids;
+  }
+
+  template <int dim>
+  std::set<types::boundary_id> BoundaryConditions<dim>::dirichlet_ids() const
+  {
+    return ids_where([](const auto &bc) { return bc.is_dirichlet(); });
   }
 
   template <int dim>
   std::set<types::boundary_id> BoundaryConditions<dim>::traction_ids() const
   {
-    std::set<types::boundary_id> ids;
-    for (const auto &[id, bc] : conditions_)
-      if (!bc.is_dirichlet())
-        ids.insert(id);
-    return ids;
+    return ids_where([](const auto &bc) { return !bc.is_dirichlet(); });
   }
 
   template <int dim>
   std::set<types::boundary_id> BoundaryConditions<dim>::ids_of_type(const BoundaryType type) const
   {
-    std::set<types::boundary_id> ids;
-    for (const auto &[id, bc] : conditions_)
-      if (bc.type == type)
-        ids.insert(id);
-    return ids;
+    return ids_where([type](const auto &bc) { return bc.type == type; });
   }
 
   template <int dim>
   std::set<types::boundary_id> BoundaryConditions<dim>::tangentially_constrained_ids() const
   {
-    std::set<types::boundary_id> ids;
-    for (const auto &[id, bc] : conditions_)
-      if (bc.zero_tangential_velocity)
-        ids.insert(id);
-    return ids;
+    return ids_where([](const auto &bc) { return bc.zero_tangential_velocity; });
   }
 
   template class BoundaryConditions<2>;

@@ -83,13 +83,9 @@ int main(int argc, char **argv)
       std::string       scene  = shipped_scene("prm/benchmarks/tube_2d_windkessel.prm", output);
       scene = std::regex_replace(scene, std::regex("set Coupling *= *implicit"), "set Coupling = " + coupling);
       scene = std::regex_replace(scene, std::regex("set Field output interval *= *[0-9]+"), "set Field output interval = 0");
-      const auto result = run_scene(scene, output + ".prm");
-      out() << coupling << " coupling: exit status " << result.status << std::endl;
-      if (result.status != 0)
-        {
-          std::cerr << result.errors << std::endl;
-          continue;
-        }
+      out() << coupling << " coupling" << std::endl;
+      if (run_scene_reporting_status(scene, output + ".prm").status != 0)
+        continue;
       auto       csv  = read_csv_columns(output + "/timeseries.csv");
       const auto zero = integrate_zero_d(csv["time"]);
       check_range("  max |Q_out - Q_0D| / max |Q_0D|", max_relative_deviation(csv["Q_out"], zero.flow), 0, 0.05);

@@ -9,8 +9,7 @@ int main(int argc, char **argv)
 {
   using namespace valsalva::testing;
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const auto result = run_scene(shipped_scene("prm/benchmarks/cylinder_2d1.prm", "cylinder_2d1_output"), "cylinder_2d1.prm");
-  out() << "exit status " << result.status << std::endl;
+  run_scene_reporting_status(shipped_scene("prm/benchmarks/cylinder_2d1.prm", "cylinder_2d1_output"), "cylinder_2d1.prm");
   const std::string summary = "cylinder_2d1_output/summary.json";
   const double      drag    = summary_value(summary, "drag_coefficient");
   const double      lift    = summary_value(summary, "lift_coefficient");

@@ -31,10 +31,7 @@ subsection Output
   set Field output interval = 0
 end
 )";
-  const auto result = run_scene(scene, "ranks.prm");
-  out() << "exit status " << result.status << std::endl;
-  if (result.status != 0 && is_root())
-    std::cerr << result.errors << std::endl;
+  run_scene_reporting_status(scene, "ranks.prm");
   const double drag = summary_value("ranks_output/summary.json", "drag_coefficient");
   const double lift = summary_value("ranks_output/summary.json", "lift_coefficient");
   check_range("c_D after 1 s", drag, 5.5902 * 0.98, 5.5902 * 1.02);

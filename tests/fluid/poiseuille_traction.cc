@@ -51,8 +51,7 @@ subsection Diagnostics
   set Exact solution             = 3*y*(1-y); 0; 12 - 6*x
 end
 )";
-  const auto result = run_scene(scene, "poiseuille.prm");
-  out() << "exit status " << result.status << std::endl;
+  run_scene_reporting_status(scene, "poiseuille.prm");
   auto csv = read_csv_columns("poiseuille_output/timeseries.csv");
   check_range("inflow through boundary 0 (-Q)", csv["flux_0"].back(), -0.5 - 1e-8, -0.5 + 1e-8);
   check_range("outflow through boundary 1 (Q)", csv["flux_1"].back(), 0.5 - 1e-8, 0.5 + 1e-8);

@@ -16,4 +16,8 @@ namespace valsalva::units
 
   inline double mmHg_to_cgs(const double p) { return p * mmHg; }
   inline double cgs_to_mmHg(const double p) { return p / mmHg; }
+  /// A resistance in mmHg s/ml to dyn s/cm^5.
+  inline double resistance_to_cgs(const double r) { return r * mmHg / ml; }
+  /// A compliance in ml/mmHg to cm^5/dyn.
+  inline double compliance_to_cgs(const double c) { return c * ml / mmHg; }
 } // namespace valsalva::units

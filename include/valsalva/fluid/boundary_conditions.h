@@ -21,6 +21,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -97,6 +98,9 @@ namespace valsalva::fluid
     std::set<dealii::types::boundary_id> tangentially_constrained_ids() const;
 
   private:
+    std::set<dealii::types::boundary_id>
+    ids_where(const std::function<bool(const BoundaryCondition<dim> &)> &predicate) const;
+
     std::map<dealii::types::boundary_id, BoundaryCondition<dim>> conditions_;
   };
 
