@@ -7,7 +7,8 @@ the flow step-35 ships: Re 100 past a cylinder of diameter 1 in a 22 x 4.1 chann
 Schaefer-Turek 2D-2 geometry scaled by 10), step-35's mesh nsbench2.inp, the inflow parabola as
 initial condition, dt = 0.005. Valsalva runs bench/scenes/step35_cylinder.prm.
 
-Per case both programs run twice, to T_short and to T_long; the time per step is
+Per case both programs run to T_short and to T_long, each run three times (the shortest wall
+time counts, the least disturbed by other load); the time per step is
 (wall(T_long) - wall(T_short)) / (steps(T_long) - steps(T_short)), which removes start-up, mesh
 and matrix set-up and output from the figure. Peak resident memory is the peak of the T_long
 run (getrusage of the child). Both run on one core (one MPI rank, one thread).
@@ -40,16 +41,23 @@ FRONT, BACK = (1.5, 2.0), (2.5, 2.0)
 SERIAL = dict(os.environ, DEAL_II_NUM_THREADS="1", OMP_NUM_THREADS="1")
 
 
-def timed_run(command, cwd):
-    """Runs command; returns (wall seconds, peak resident memory in MB)."""
-    start = time.perf_counter()
-    with open(cwd / "stdout.log", "w") as log:
-        process = subprocess.Popen(command, cwd=cwd, stdout=log, stderr=subprocess.STDOUT, env=SERIAL)
-        _, status, usage = os.wait4(process.pid, 0)
-    wall = time.perf_counter() - start
-    if status != 0:
-        sys.exit(f"{command[0]} failed in {cwd}; see {cwd / 'stdout.log'}")
-    return wall, usage.ru_maxrss / 1024.0
+REPEATS = 3
+
+
+def timed_run(command, cwd, repeats=REPEATS):
+    """Runs command REPEATS times; returns (the shortest wall seconds, peak resident memory in
+    MB). The shortest of several runs is the least disturbed by other load on the machine."""
+    walls, memory = [], 0.0
+    for _ in range(repeats):
+        start = time.perf_counter()
+        with open(cwd / "stdout.log", "w") as log:
+            process = subprocess.Popen(command, cwd=cwd, stdout=log, stderr=subprocess.STDOUT, env=SERIAL)
+            _, status, usage = os.wait4(process.pid, 0)
+        walls.append(time.perf_counter() - start)
+        if status != 0:
+            sys.exit(f"{command[0]} failed in {cwd}; see {cwd / 'stdout.log'}")
+        memory = max(memory, usage.ru_maxrss / 1024.0)
+    return min(walls), memory
 
 
 def build_step35():
@@ -102,7 +110,7 @@ def run_step35(refinements, end_time, keep_output=False):
     return wall, memory, steps, dp
 
 
-def run_valsalva(refinements, end_time, dt=DT):
+def run_valsalva(refinements, end_time, dt=DT, repeats=REPEATS):
     case = WORK / f"valsalva_r{refinements}_T{end_time}_dt{dt}"
     shutil.rmtree(case, ignore_errors=True)
     case.mkdir(parents=True)
@@ -112,7 +120,7 @@ def run_valsalva(refinements, end_time, dt=DT):
     text = re.sub(r"set End time *=.*", f"set End time   = {end_time}", text)
     text = re.sub(r"set Time step *=.*", f"set Time step  = {dt}", text)
     (case / "scene.prm").write_text(text)
-    wall, memory = timed_run([str(VALSALVA), str(case / "scene.prm")], case)
+    wall, memory = timed_run([str(VALSALVA), str(case / "scene.prm")], case, repeats)
     summary = json.loads((case / "output" / "summary.json").read_text())
     return wall, memory, summary["steps"], summary["pressure_difference"], summary
 
@@ -129,7 +137,7 @@ def main():
         s_long = run_step35(r, t_long, keep_output=True)
         v_short = run_valsalva(r, t_short)
         v_long = run_valsalva(r, t_long)
-        reference = run_valsalva(r + 1, t_long, DT / 2)
+        reference = run_valsalva(r + 1, t_long, DT / 2, repeats=1)
         dp_ref = reference[3]
         s_step = (s_long[0] - s_short[0]) / (s_long[2] - s_short[2])
         v_step = (v_long[0] - v_short[0]) / (v_long[2] - v_short[2])
