@@ -6,6 +6,10 @@
 // (observed rate in [1.9, 2.1]). A property too: the implicit outlet-pressure law evaluated at
 // the new flow equals P_wk + R_c Q after the step (the implicit coupling relies on it).
 // Parameters: the "Type A" values in clinical units (mmHg, ml/s), which the class takes as is.
+// Also the boundary models' start-up ramp, 1/2 (1 - cos(pi t / T_ramp)): the imposed pressure
+// is 0, 1/2 and 1 of the unramped one at t = 0, T_ramp/2 and T_ramp (by its definition), and a
+// source's implicit law evaluated at the last flux equals its explicit (lagged) law.
+#include <valsalva/circulation/boundary_models.h>
 #include <valsalva/circulation/windkessel.h>
 
 #include "../tests.h"
@@ -14,7 +18,7 @@
 #include <functional>
 
 using namespace valsalva::testing;
-using valsalva::circulation::ThreeElementWindkessel;
+using namespace valsalva::circulation;
 
 namespace
 {
@@ -59,4 +63,24 @@ int main(int argc, char **argv)
       check_range("  error at dt = 0.005 (mmHg)", last_error, 0, 1e-2);
       check_range("  implicit law minus P_wk + R_c Q after the step", mismatch, 0, 1e-10);
     }
+
+  {
+    const ThreeElementWindkessel wk(Rc, Rp, C, P0);
+    const WindkesselOutlet       ramped(wk, 0.2), unramped(wk, 0);
+    for (const double t : {0.0, 0.1, 0.2, 0.3})
+      {
+        const double ratio = ramped.pressure_law(t, 0.01, false).at(0) / unramped.pressure_law(t, 0.01, false).at(0);
+        const double expected = t >= 0.2 ? 1.0 : 0.5 * (1 - std::cos(M_PI * t / 0.2));
+        check_range("ramp factor at t = " + std::to_string(t).substr(0, 3), ratio, expected - 1e-12, expected + 1e-12);
+      }
+    PressureSource source(std::make_unique<TabulatedWaveform>(std::vector<double>{0, 1}, std::vector<double>{10, 20},
+                                                              TabulatedWaveform::Interpolation::linear),
+                          1.0, 0.05, 0);
+    source.pressure_law(0.1, 0.01, false);
+    source.accept(0.1, 0.01, 40.0);
+    const double explicit_pressure = source.pressure_law(0.2, 0.01, false).at(0);
+    const double implicit_pressure = source.pressure_law(0.2, 0.01, true).at(40.0);
+    check_range("source: implicit law at the last flux minus explicit law", implicit_pressure - explicit_pressure, -1e-12, 1e-12);
+    check_range("source: P = P_LV + R_src Q at t = 0.2, Q = 40", explicit_pressure, 12 + 0.05 * 40 - 1e-12, 12 + 0.05 * 40 + 1e-12);
+  }
 }
