@@ -25,6 +25,14 @@ namespace valsalva
     return joined;
   }
 
+  std::string format_boundary_ids(const std::set<dealii::types::boundary_id> &ids)
+  {
+    std::vector<std::string> names;
+    for (const auto id : ids)
+      names.push_back(std::to_string(id));
+    return names.empty() ? std::string("none") : join(names, ", ");
+  }
+
   std::vector<dealii::types::boundary_id>
   parse_boundary_ids(const std::string &entry, const std::string &value)
   {

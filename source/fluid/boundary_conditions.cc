@@ -153,27 +153,21 @@ namespace valsalva::fluid
   template <int dim>
   void BoundaryConditions<dim>::check_against_mesh(const std::set<types::boundary_id> &mesh_ids) const
   {
-    auto list = [](const auto &ids) {
-      std::string s;
-      for (const auto id : ids)
-        s += (s.empty() ? "" : ", ") + std::to_string(id);
-      return s.empty() ? std::string("none") : s;
-    };
     std::set<types::boundary_id> given;
     for (const auto &[id, bc] : conditions_)
       given.insert(id);
     for (const auto id : given)
       AssertThrow(mesh_ids.count(id) == 1,
                   ExcInvalidEntry("Fluid/Boundary conditions/Boundary ids",
-                                  list(given),
+                                  format_boundary_ids(given),
                                   "the mesh has no boundary id " + std::to_string(id) +
-                                    "; its boundary ids are: " + list(mesh_ids)));
+                                    "; its boundary ids are: " + format_boundary_ids(mesh_ids)));
     for (const auto id : mesh_ids)
       AssertThrow(given.count(id) == 1,
                   ExcInvalidEntry("Fluid/Boundary conditions/Boundary ids",
-                                  list(given),
+                                  format_boundary_ids(given),
                                   "the mesh's boundary id " + std::to_string(id) +
-                                    " has no condition; give one for each of: " + list(mesh_ids)));
+                                    " has no condition; give one for each of: " + format_boundary_ids(mesh_ids)));
   }
 
   template <int dim>

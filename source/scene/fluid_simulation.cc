@@ -125,17 +125,11 @@ namespace valsalva
     std::set<types::boundary_id> model_ids;
     for (const auto &[id, model] : parameters.models)
       model_ids.insert(id);
-    auto list = [](const std::set<types::boundary_id> &ids) {
-      std::vector<std::string> names;
-      for (const auto id : ids)
-        names.push_back(std::to_string(id));
-      return names.empty() ? std::string("none") : join(names, ", ");
-    };
     AssertThrow(model_ids == circulation_ids,
                 ExcInvalidEntry("Circulation/Boundary ids",
-                                list(model_ids),
+                                format_boundary_ids(model_ids),
                                 "it must list exactly the fluid boundaries of Type = circulation (" +
-                                  list(circulation_ids) + ")"));
+                                  format_boundary_ids(circulation_ids) + ")"));
     circulation_ = std::make_unique<circulation::Circulation>(parameters);
   }
 

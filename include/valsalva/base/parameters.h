@@ -7,6 +7,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/types.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ namespace valsalva
 
   /// The pieces joined with @p separator between them.
   std::string join(const std::vector<std::string> &pieces, const std::string &separator);
+
+  /// Boundary ids as "0, 2, 3" for messages ("none" if there are none).
+  std::string format_boundary_ids(const std::set<dealii::types::boundary_id> &ids);
 
   /// A comma-separated list of boundary ids, e.g. "0, 2, 3".
   std::vector<dealii::types::boundary_id>
