@@ -129,6 +129,22 @@ namespace valsalva::io
     return *this;
   }
 
+  JsonObject &JsonObject::set(const std::string &key, const std::vector<double> &values)
+  {
+    std::ostringstream list;
+    list << '[' << std::setprecision(10);
+    for (unsigned int i = 0; i < values.size(); ++i)
+      {
+        list << (i ? ", " : "");
+        if (std::isfinite(values[i]))
+          list << values[i];
+        else
+          list << "null";
+      }
+    entries_.emplace_back(key, list.str() + "]");
+    return *this;
+  }
+
   std::string JsonObject::str(const unsigned int indent) const
   {
     const std::string pad(2 * indent, ' ');
@@ -170,5 +186,18 @@ namespace valsalva::io
     error = Utilities::MPI::broadcast(comm, error, 0);
     AssertThrow(error.empty(),
                 ExcInvalidEntry("Scene/Output directory", directory, "it cannot be created: " + error));
+  }
+
+  std::string format_duration(const double seconds)
+  {
+    std::ostringstream s;
+    const long         total = std::lround(std::max(seconds, 0.0));
+    if (total >= 3600)
+      s << total / 3600 << "h" << std::setw(2) << std::setfill('0') << (total % 3600) / 60 << "m";
+    else if (total >= 60)
+      s << total / 60 << "m" << std::setw(2) << std::setfill('0') << total % 60 << "s";
+    else
+      s << total << "s";
+    return s.str();
   }
 } // namespace valsalva::io

@@ -3,6 +3,7 @@
 #include <valsalva/scene/command_line.h>
 #include <valsalva/scene/fluid_simulation.h>
 #include <valsalva/scene/scene.h>
+#include <valsalva/scene/structure_simulation.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -32,6 +33,20 @@ namespace valsalva
         (p.has(e) ? on : off).push_back(e);
       log << "Effects on: " << join(on, ", ") << "; off (not built): " << (off.empty() ? "none" : join(off, ", "))
           << std::endl;
+      if (!p.has("fluid"))
+        {
+          StructureSimulation<dim> simulation(scene, comm, out);
+          if (dry_run)
+            {
+              log << "Dry run: the scene is valid.\n";
+              for (const auto &line : simulation.report())
+                log << "  " << line << '\n';
+              log << "  output: " << p.output_directory << "/" << std::endl;
+              return 0;
+            }
+          simulation.run();
+          return 0;
+        }
       FluidSimulation<dim> simulation(scene, comm, out);
       if (dry_run)
         {

@@ -54,18 +54,6 @@ namespace valsalva
       UpdateFlags get_needed_update_flags() const override { return update_gradients; }
     };
 
-    std::string format_duration(const double seconds)
-    {
-      std::ostringstream s;
-      const long         total = std::lround(std::max(seconds, 0.0));
-      if (total >= 3600)
-        s << total / 3600 << "h" << std::setw(2) << std::setfill('0') << (total % 3600) / 60 << "m";
-      else if (total >= 60)
-        s << total / 60 << "m" << std::setw(2) << std::setfill('0') << total % 60 << "s";
-      else
-        s << total << "s";
-      return s.str();
-    }
   } // namespace
 
   template <int dim>
@@ -93,8 +81,8 @@ namespace valsalva
     diagnostics_parameters_.parse_parameters(prm);
 
     TimerOutput::Scope t(timer_, "setup");
-    fluid::create_mesh(triangulation_, mesh_parameters_);
-    boundary_conditions_.check_against_mesh(fluid::collect_boundary_ids(triangulation_));
+    create_mesh(triangulation_, mesh_parameters_);
+    boundary_conditions_.check_against_mesh(collect_boundary_ids(triangulation_));
     for (const auto id : diagnostics_parameters_.force_ids)
       boundary_conditions_[id]; // throws if the id has no condition
     build_circulation();
@@ -412,8 +400,8 @@ namespace valsalva
                     std::ostringstream line;
                     line << "step " << step << "/" << n_steps << "  t = " << std::setprecision(6)
                          << solver_->time() << " s  linear its " << info.iterations << "  max|u| "
-                         << std::setprecision(4) << d.max_velocity << "  elapsed " << format_duration(elapsed())
-                         << "  ETA " << format_duration(per_step * (n_steps - step));
+                         << std::setprecision(4) << d.max_velocity << "  elapsed " << io::format_duration(elapsed())
+                         << "  ETA " << io::format_duration(per_step * (n_steps - step));
                     log_ << line.str() << std::endl;
                   }
               }
@@ -430,7 +418,7 @@ namespace valsalva
     wall_time_ = elapsed();
     write_summary("completed", "");
     log_ << "Results in " << directory << "/ (fluid.pvd, timeseries.csv, summary.json); wall time "
-         << format_duration(wall_time_) << std::endl;
+         << io::format_duration(wall_time_) << std::endl;
     return directory + "/summary.json";
   }
 

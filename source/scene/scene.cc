@@ -3,7 +3,7 @@
 #include <valsalva/base/parameters.h>
 #include <valsalva/fluid/adaptive_refinement.h>
 #include <valsalva/fluid/boundary_conditions.h>
-#include <valsalva/fluid/mesh.h>
+#include <valsalva/base/mesh.h>
 #include <valsalva/fluid/navier_stokes.h>
 #include <valsalva/scene/fluid_diagnostics.h>
 #include <valsalva/scene/scene.h>
@@ -26,7 +26,7 @@ namespace valsalva
 
   const std::vector<std::string> &available_effects()
   {
-    static const std::vector<std::string> effects = {"fluid", "circulation"};
+    static const std::vector<std::string> effects = {"fluid", "structure", "circulation"};
     return effects;
   }
 
@@ -86,6 +86,12 @@ namespace valsalva
                                   effects_text,
                                   "the effect '" + e + "' is not available in this version; available: " +
                                     join(available_effects(), ", ")));
+    AssertThrow(!(has("fluid") && has("structure")),
+                ExcInvalidEntry("Scene/Effects", effects_text,
+                                "fluid and structure together need the coupling effect, which this version does "
+                                "not have yet; run the structure alone (quasi-static) or the fluid alone"));
+    AssertThrow(!has("circulation") || has("fluid"),
+                ExcInvalidEntry("Scene/Effects", effects_text, "circulation models are boundary conditions of the fluid: add fluid"));
     AssertThrow(!output_directory.empty(),
                 ExcInvalidEntry("Scene/Output directory", output_directory, "it must name a folder"));
 
@@ -110,21 +116,21 @@ namespace valsalva
     prm.leave_subsection();
   }
 
-  void Scene::declare_parameters(ParameterHandler &prm, const std::vector<types::boundary_id> &boundary_ids,
-                                 const std::vector<types::boundary_id> &circulation_ids)
+  void Scene::declare_parameters(ParameterHandler &prm, const SceneKeys &keys)
   {
     SceneParameters::declare_parameters(prm);
     fluid::FluidParameters::declare_parameters(prm);
     prm.enter_subsection("Fluid");
     prm.enter_subsection("Mesh");
-    fluid::MeshParameters::declare_parameters(prm);
+    MeshParameters::declare_parameters(prm);
     prm.leave_subsection();
     // Dimension-independent declarations: the 2d versions declare the same entries.
-    fluid::BoundaryConditions<2>::declare_parameters(prm, boundary_ids);
+    fluid::BoundaryConditions<2>::declare_parameters(prm, keys.fluid_boundary_ids);
     prm.leave_subsection();
     fluid::RefinementParameters<2>::declare_parameters(prm);
     DiagnosticsParameters<2>::declare_parameters(prm);
-    circulation::CirculationParameters::declare_parameters(prm, circulation_ids);
+    circulation::CirculationParameters::declare_parameters(prm, keys.circulation_ids);
+    structure::StructureParameters::declare_parameters(prm, keys.structure);
   }
 
   namespace
@@ -238,7 +244,11 @@ namespace valsalva
         std::string       hint;
         if (name.rfind("Boundary ", 0) == 0)
           hint = "\nA subsection <Boundary N> needs N listed in the Boundary ids entry of its section "
-                 "(Fluid/Boundary conditions or Circulation).";
+                 "(Fluid/Boundary conditions, Circulation, or a part's Boundary conditions).";
+        if (name.rfind("Part ", 0) == 0)
+          hint = "\nA subsection <Part NAME> needs NAME listed in Structure/Parts.";
+        if (name.rfind("Material ", 0) == 0)
+          hint = "\nA subsection <Material N> needs N listed in the part's Material ids.";
         return "There is no subsection <" + name + "> " + where + at + "." + suggestion(name, valid) +
                "\nValid subsections there: " + (valid.empty() ? std::string("none") : join(valid, ", ")) + "." + hint;
       }
@@ -248,28 +258,36 @@ namespace valsalva
   Scene::Scene()
     : prm_(std::make_unique<ParameterHandler>())
   {
-    declare_parameters(*prm_, {}, {});
+    declare_parameters(*prm_, SceneKeys());
     parameters_.parse_parameters(*prm_);
+    structure_.parse_parameters(*prm_);
   }
 
   Scene::Scene(const std::string &filename)
     : filename_(filename)
   {
     check_readable_file("scene file", filename);
-    // Pass 1: which boundary ids have conditions (undeclared subsections are skipped).
-    std::vector<types::boundary_id> ids, circulation_ids;
-    {
-      ParameterHandler first_pass;
-      declare_parameters(first_pass, {}, {});
-      first_pass.parse_input(filename, "", /*skip_undefined=*/true);
-      first_pass.enter_subsection("Fluid");
-      ids = fluid::BoundaryConditions<2>::read_ids(first_pass);
-      first_pass.leave_subsection();
-      circulation_ids = circulation::CirculationParameters::read_ids(first_pass);
-    }
+    // Passes with undefined subsections skipped, until the entries that decide which
+    // subsections exist (boundary ids, part names, material ids) settle.
+    SceneKeys keys;
+    for (unsigned int pass = 0; pass < 4; ++pass)
+      {
+        ParameterHandler first_pass;
+        declare_parameters(first_pass, keys);
+        first_pass.parse_input(filename, "", /*skip_undefined=*/true);
+        SceneKeys found;
+        first_pass.enter_subsection("Fluid");
+        found.fluid_boundary_ids = fluid::BoundaryConditions<2>::read_ids(first_pass);
+        first_pass.leave_subsection();
+        found.circulation_ids = circulation::CirculationParameters::read_ids(first_pass);
+        found.structure       = structure::StructureParameters::read_keys(first_pass, keys.structure);
+        if (found == keys)
+          break;
+        keys = found;
+      }
     // Pass 2: everything, strictly.
     prm_ = std::make_unique<ParameterHandler>();
-    declare_parameters(*prm_, ids, circulation_ids);
+    declare_parameters(*prm_, keys);
     try
       {
         prm_->parse_input(filename);
@@ -281,6 +299,9 @@ namespace valsalva
         AssertThrow(false, ExcSceneError(explain_parse_error(*prm_, filename, message.str())));
       }
     parameters_.parse_parameters(*prm_);
+    structure_.parse_parameters(*prm_);
+    AssertThrow(!parameters_.has("structure") || !structure_.parts.empty(),
+                ExcInvalidEntry("Structure/Parts", "", "the structure effect needs at least one part"));
   }
 
   void Scene::print_parameters(std::ostream &out) const

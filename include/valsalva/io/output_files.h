@@ -49,6 +49,7 @@ namespace valsalva::io
     JsonObject &set(const std::string &key, const std::string &value);
     JsonObject &set(const std::string &key, const JsonObject &value);
     JsonObject &set(const std::string &key, const std::vector<std::string> &values);
+    JsonObject &set(const std::string &key, const std::vector<double> &values);
     JsonObject &set(const std::string &key, const std::vector<JsonObject> &values);
     std::string str(const unsigned int indent = 0) const;
     /// Writes the object to @p filename on rank 0 of @p comm (atomically: temp file + rename).
@@ -60,4 +61,7 @@ namespace valsalva::io
 
   /// Creates @p directory (and parents) on rank 0; throws with the path if it cannot.
   void create_directory(const std::string &directory, MPI_Comm comm);
+
+  /// A duration for progress lines: "42s", "3m07s", "1h05m".
+  std::string format_duration(const double seconds);
 } // namespace valsalva::io

@@ -7,7 +7,7 @@
  */
 #include <valsalva/circulation/circulation.h>
 #include <valsalva/fluid/adaptive_refinement.h>
-#include <valsalva/fluid/mesh.h>
+#include <valsalva/base/mesh.h>
 #include <valsalva/fluid/navier_stokes.h>
 #include <valsalva/io/output_files.h>
 #include <valsalva/scene/fluid_diagnostics.h>
@@ -56,7 +56,7 @@ namespace valsalva
     MPI_Comm                                     comm_;
     dealii::ConditionalOStream                   log_;
     fluid::FluidParameters                       fluid_parameters_;
-    fluid::MeshParameters                        mesh_parameters_;
+    MeshParameters                        mesh_parameters_;
     fluid::BoundaryConditions<dim>               boundary_conditions_;
     fluid::RefinementParameters<dim>             refinement_parameters_;
     DiagnosticsParameters<dim>                   diagnostics_parameters_;

@@ -5,6 +5,8 @@
  * that their subsections can be declared), the second reads everything strictly, so that
  * any misspelled or unknown entry is an error that names the line and the entry.
  */
+#include <valsalva/structure/structure_parameters.h>
+
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
 
@@ -46,6 +48,18 @@ namespace valsalva
   std::string explain_parse_error(const dealii::ParameterHandler &prm, const std::string &filename,
                                   const std::string &message);
 
+  /// The entries that decide which subsections a scene declares (read in passes until they settle).
+  struct SceneKeys
+  {
+    std::vector<dealii::types::boundary_id> fluid_boundary_ids, circulation_ids;
+    structure::StructureKeys                structure;
+    bool operator==(const SceneKeys &other) const
+    {
+      return fluid_boundary_ids == other.fluid_boundary_ids && circulation_ids == other.circulation_ids &&
+             structure == other.structure;
+    }
+  };
+
   class Scene
   {
   public:
@@ -54,14 +68,12 @@ namespace valsalva
     /// Reads and validates @p filename; throws with a message naming file, line and entry.
     explicit Scene(const std::string &filename);
 
-    /// Declares every entry of every effect (fluid boundary subsections for @p boundary_ids,
-    /// circulation model subsections for @p circulation_ids).
-    static void declare_parameters(dealii::ParameterHandler                      &prm,
-                                   const std::vector<dealii::types::boundary_id> &boundary_ids,
-                                   const std::vector<dealii::types::boundary_id> &circulation_ids);
+    /// Declares every entry of every effect, with the subsections that @p keys ask for.
+    static void declare_parameters(dealii::ParameterHandler &prm, const SceneKeys &keys);
 
     dealii::ParameterHandler &prm() { return *prm_; }
     const SceneParameters    &parameters() const { return parameters_; }
+    const structure::StructureParameters &structure() const { return structure_; }
     const std::string        &filename() const { return filename_; }
     /// The complete documented parameter file with this scene's values.
     void print_parameters(std::ostream &out) const;
@@ -70,5 +82,6 @@ namespace valsalva
     std::string                               filename_;
     std::unique_ptr<dealii::ParameterHandler> prm_;
     SceneParameters                           parameters_;
+    structure::StructureParameters            structure_;
   };
 } // namespace valsalva

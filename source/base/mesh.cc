@@ -1,6 +1,6 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
-#include <valsalva/fluid/mesh.h>
+#include <valsalva/base/mesh.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria_base.h>
@@ -10,7 +10,7 @@
 
 #include <fstream>
 
-namespace valsalva::fluid
+namespace valsalva
 {
   using namespace dealii;
 
@@ -156,4 +156,4 @@ namespace valsalva::fluid
   template void create_mesh<3>(Triangulation<3> &, const MeshParameters &);
   template std::set<types::boundary_id> collect_boundary_ids<2>(const Triangulation<2> &);
   template std::set<types::boundary_id> collect_boundary_ids<3>(const Triangulation<3> &);
-} // namespace valsalva::fluid
+} // namespace valsalva

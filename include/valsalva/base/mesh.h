@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-namespace valsalva::fluid
+namespace valsalva
 {
   struct MeshParameters
   {
@@ -34,4 +34,4 @@ namespace valsalva::fluid
   /// All boundary ids of the (possibly distributed) mesh, on every rank.
   template <int dim>
   std::set<dealii::types::boundary_id> collect_boundary_ids(const dealii::Triangulation<dim> &tria);
-} // namespace valsalva::fluid
+} // namespace valsalva

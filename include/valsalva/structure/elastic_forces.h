@@ -1,0 +1,80 @@
+#pragma once
+/**
+ * The forces of a part in its current configuration, for Newton's method and for the immersed
+ * method: the residual r_i = int P : grad phi_i dX + tether terms - boundary loads (so that the
+ * nodal force is f = -r), its derivative K = dr/dd, and the strain energy. The isochoric laws
+ * use the part's full quadrature; the volumetric penalty the reduced one (selective reduced
+ * integration); pressure loads are follower loads on the reference faces.
+ */
+#include <valsalva/structure/fibres.h>
+#include <valsalva/structure/materials.h>
+#include <valsalva/structure/part.h>
+#include <valsalva/structure/part_boundary_conditions.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+namespace valsalva::structure
+{
+  /// Cell averages for output and summaries.
+  struct CellQuantities
+  {
+    dealii::Vector<float> jacobian, fibre_stretch, von_mises_kPa;
+  };
+
+  template <int dim>
+  class ElasticForces
+  {
+  public:
+    ElasticForces(const Part<dim> &part, const MaterialMap &materials, const FibreField<dim> &fibres,
+                  const PartBoundaryConditions &conditions);
+
+    /**
+     * Assembles at the displacement @p d (with ghosts) and velocity @p U (with ghosts, for the
+     * tether damping) with loads scaled by @p load_factor: the residual (constrained entries set
+     * by @p constraints), optionally the tangent, and optionally the residual without
+     * constraints (@p raw_residual, for reaction forces). Returns the strain energy (isochoric,
+     * volumetric and tether; rank sum), or NaN if an element is inverted (J <= 0) anywhere.
+     */
+    double assemble(const dealii::TrilinosWrappers::MPI::Vector &d, const dealii::TrilinosWrappers::MPI::Vector &U,
+                    const double load_factor, const dealii::AffineConstraints<double> &constraints,
+                    dealii::TrilinosWrappers::MPI::Vector &residual, dealii::TrilinosWrappers::SparseMatrix *tangent,
+                    dealii::TrilinosWrappers::MPI::Vector *raw_residual = nullptr) const;
+
+    /// The nodal force vector f = -r at full load, without constraints (for the IB method).
+    double nodal_forces(const dealii::TrilinosWrappers::MPI::Vector &d, const dealii::TrilinosWrappers::MPI::Vector &U,
+                        dealii::TrilinosWrappers::MPI::Vector &f) const;
+
+    CellQuantities cell_quantities(const dealii::TrilinosWrappers::MPI::Vector &d) const;
+
+  private:
+    const Material &material_of(const dealii::types::material_id id) const;
+
+    const Part<dim>              &part_;
+    const MaterialMap            &materials_;
+    const FibreField<dim>        &fibres_;
+    const PartBoundaryConditions &conditions_;
+    bool                          has_volumetric_ = false;
+  };
+
+  /**
+   * The Lagrangian force density F with int F . phi_i dX = f_i: a consistent mass matrix
+   * (CG solve) or a lumped one (HRZ: the diagonal scaled to the total mass, positive for every
+   * element kind, exact for the total force).
+   */
+  template <int dim>
+  class ForceDensityProjection
+  {
+  public:
+    ForceDensityProjection(const Part<dim> &part, const bool lumped);
+    void project(const dealii::TrilinosWrappers::MPI::Vector &nodal_forces,
+                 dealii::TrilinosWrappers::MPI::Vector       &density) const;
+
+  private:
+    bool                                   lumped_;
+    dealii::TrilinosWrappers::SparseMatrix mass_;
+    dealii::TrilinosWrappers::MPI::Vector  lumped_mass_, inverse_lumped_mass_;
+  };
+} // namespace valsalva::structure

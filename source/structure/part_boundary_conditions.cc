@@ -1,0 +1,105 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
+#include <valsalva/base/units.h>
+#include <valsalva/structure/part_boundary_conditions.h>
+
+namespace valsalva::structure
+{
+  using namespace dealii;
+
+  void PartBoundaryConditions::declare_parameters(ParameterHandler &prm, const std::vector<types::boundary_id> &ids)
+  {
+    prm.declare_entry("Boundary ids", "", Patterns::Anything(),
+                      "Boundary ids with a condition; each needs a subsection Boundary N. Other ids "
+                      "are traction-free.");
+    prm.declare_entry("Report boundary ids", "", Patterns::Anything(),
+                      "Boundary ids whose reaction force, area and mean displacement are reported "
+                      "per load step in summary.json.");
+    prm.enter_subsection("Tether");
+    prm.declare_entry("Stiffness", "0", Patterns::Double(),
+                      "kappa of the tether force kappa (X - chi) per reference volume, kPa/cm "
+                      "(0: no tether).");
+    prm.declare_entry("Damping", "0", Patterns::Double(), "eta of the tether term -eta U, kPa s/cm.");
+    prm.leave_subsection();
+    for (const auto id : ids)
+      {
+        prm.enter_subsection("Boundary " + std::to_string(id));
+        prm.declare_entry("Type", "free", Patterns::Selection("fixed|symmetry|displacement|pressure|free"),
+                          "fixed, symmetry (zero normal displacement), displacement, pressure (follower) or free.");
+        prm.declare_entry("Displacement", "0, 0, 0", Patterns::Anything(),
+                          "Type displacement: the components of d in cm at full load, 'free' for an "
+                          "unconstrained component (e.g. 0.3, free, free).");
+        prm.declare_entry("Pressure", "0", Patterns::Double(), "Type pressure: mmHg at full load, pushing into the part.");
+        prm.leave_subsection();
+      }
+  }
+
+  std::vector<types::boundary_id> PartBoundaryConditions::read_ids(ParameterHandler &prm)
+  {
+    return parse_boundary_ids("Boundary ids", prm.get("Boundary ids"));
+  }
+
+  void PartBoundaryConditions::parse_parameters(ParameterHandler &prm, const std::string &path)
+  {
+    conditions.clear();
+    report_ids = parse_boundary_ids(path + "/Report boundary ids", prm.get("Report boundary ids"));
+    prm.enter_subsection("Tether");
+    tether_stiffness = prm.get_double("Stiffness") * units::kPa;
+    tether_damping   = prm.get_double("Damping") * units::kPa;
+    check_positive(path + "/Tether/Stiffness", tether_stiffness, true);
+    check_positive(path + "/Tether/Damping", tether_damping, true);
+    prm.leave_subsection();
+    for (const auto id : parse_boundary_ids(path + "/Boundary ids", prm.get("Boundary ids")))
+      {
+        const std::string section = "Boundary " + std::to_string(id);
+        prm.enter_subsection(section);
+        PartBoundaryCondition c;
+        c.type = prm.get("Type");
+        if (c.type == "displacement")
+          {
+            const std::string value = prm.get("Displacement");
+            const auto        parts = split_and_trim(value, ',');
+            AssertThrow(parts.size() >= 1 && parts.size() <= 3,
+                        ExcInvalidEntry(path + "/" + section + "/Displacement", value, "give one value (or 'free') per component"));
+            for (unsigned int d = 0; d < parts.size(); ++d)
+              if (parts[d] != "free")
+                try
+                  {
+                    c.displacement[d] = std::stod(parts[d]);
+                  }
+                catch (std::logic_error &)
+                  {
+                    AssertThrow(false, ExcInvalidEntry(path + "/" + section + "/Displacement", value,
+                                                       "'" + parts[d] + "' is neither a number nor 'free'"));
+                  }
+          }
+        if (c.type == "pressure")
+          c.pressure = units::mmHg_to_cgs(prm.get_double("Pressure"));
+        prm.leave_subsection();
+        conditions[id] = c;
+      }
+  }
+
+  void PartBoundaryConditions::check_against_mesh(const std::set<types::boundary_id> &mesh_ids, const std::string &path) const
+  {
+    for (const auto &[id, c] : conditions)
+      AssertThrow(mesh_ids.count(id),
+                  ExcInvalidEntry(path + "/Boundary ids", std::to_string(id),
+                                  "the part's mesh has no boundary id " + std::to_string(id) + "; its ids are " +
+                                    format_boundary_ids(mesh_ids)));
+    for (const auto id : report_ids)
+      AssertThrow(mesh_ids.count(id),
+                  ExcInvalidEntry(path + "/Report boundary ids", std::to_string(id),
+                                  "the part's mesh has no boundary id " + std::to_string(id) + "; its ids are " +
+                                    format_boundary_ids(mesh_ids)));
+  }
+
+  std::set<types::boundary_id> PartBoundaryConditions::ids_of_type(const std::string &type) const
+  {
+    std::set<types::boundary_id> ids;
+    for (const auto &[id, c] : conditions)
+      if (c.type == type)
+        ids.insert(id);
+    return ids;
+  }
+} // namespace valsalva::structure
