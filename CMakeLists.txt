@@ -22,6 +22,7 @@ target_compile_definitions(valsalva PUBLIC VALSALVA_SOURCE_DIR="${CMAKE_SOURCE_D
 deal_ii_setup_target(valsalva)
 
 add_subdirectory(app)
+add_subdirectory(bench/cpp)
 
 enable_testing()
 add_subdirectory(tests)

@@ -29,7 +29,7 @@ namespace valsalva::structure
                       "a thin, soft part (a leaflet) needs a small first increment.");
     prm.declare_entry("Max Newton iterations", "25", Patterns::Integer(1), "Per load step, before a cut-back.");
     prm.declare_entry("Relative tolerance", "1e-10", Patterns::Double(0),
-                      "Newton stops when the residual norm is below this times the step's first residual norm ...");
+                      "Newton stops when the residual norm is below this times the largest first residual norm of the load steps so far ...");
     prm.declare_entry("Absolute tolerance", "1e-8", Patterns::Double(0), "... or below this (dyn).");
     prm.declare_entry("Max cut-backs", "6", Patterns::Integer(0),
                       "A load step that fails is retried with half the increment, at most this many times.");
@@ -200,7 +200,13 @@ namespace valsalva::structure
         record.residual_norms.push_back(norm);
         if (!std::isfinite(norm))
           return false;
-        if (norm <= std::max(parameters_.relative_tolerance * record.residual_norms.front(), parameters_.absolute_tolerance))
+        // Relative to the largest first residual of any step so far (the load's scale: a tiny
+        // increment must not ask for more than round-off allows), and accepted at the round-off
+        // floor once three iterations stop gaining.
+        load_scale_ = std::max(load_scale_, record.residual_norms.front());
+        if (norm <= std::max(parameters_.relative_tolerance * load_scale_, parameters_.absolute_tolerance))
+          return true;
+        if (k >= 3 && norm < 1e-8 * load_scale_ && norm > 0.5 * record.residual_norms[k - 3])
           return true;
         // Out of iterations, or still above the step's first residual after six: cut back now
         // rather than spend the remaining iterations.
@@ -308,8 +314,8 @@ namespace valsalva::structure
                                       "). Try more Load steps or Max cut-backs, or check the constraints: a part "
                                       "that is free to move rigidly has no equilibrium."));
             part_.set_displacement(start);
-            increment *= 0.5;
-            target = lambda + increment;
+            increment = 0.5 * (target - lambda);
+            target    = lambda + increment;
             ++record.cutbacks;
             pcout << "  part " << part_.name() << ": cut-back to load factor " << target << '\n';
           }

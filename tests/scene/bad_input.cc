@@ -40,34 +40,6 @@ subsection Fluid
 end
 )";
 
-  std::string join_words(const std::vector<std::string> &words)
-  {
-    std::string s;
-    for (const auto &w : words)
-      s += (s.empty() ? "<" : ", <") + w + ">";
-    return s;
-  }
-
-  std::string replace(const std::string &text, const std::string &from, const std::string &to)
-  {
-    const auto position = text.find(from);
-    if (position == std::string::npos)
-      throw std::runtime_error("test set-up: <" + from + "> not found");
-    return text.substr(0, position) + to + text.substr(position + from.size());
-  }
-
-  void expect_failure(const std::string &what, const std::string &scene, const std::vector<std::string> &words,
-                      const std::vector<std::string> &options = {})
-  {
-    const auto result = run_scene(scene, "bad_input.prm", options);
-    bool       named  = true;
-    for (const auto &w : words)
-      named = named && result.errors.find(w) != std::string::npos;
-    out() << what << ": exit status " << result.status << ", message names " << join_words(words) << ": "
-          << (named ? "yes" : "NO") << std::endl;
-    if (!named && is_root())
-      std::cerr << result.errors << std::endl;
-  }
 } // namespace
 
 int main(int argc, char **argv)

@@ -23,7 +23,7 @@ namespace valsalva::structure
     unsigned int load_steps         = 10;
     double       initial_increment  = 0; ///< fraction of the full load; 0: 1 / load_steps
     unsigned int max_iterations     = 25;
-    double       relative_tolerance = 1e-10; ///< on the residual norm, relative to the step's first
+    double       relative_tolerance = 1e-10; ///< on the residual norm, relative to the largest first one
     double       absolute_tolerance = 1e-8;  ///< dyn (the residual's unit)
     unsigned int max_cutbacks       = 6;
     bool         line_search        = true;
@@ -85,5 +85,6 @@ namespace valsalva::structure
     /// Per constrained id: the axis of its normal (symmetry planes).
     std::map<dealii::types::boundary_id, unsigned int> symmetry_axis_;
     dealii::TrilinosWrappers::SparseMatrix tangent_;
+    double                                 load_scale_ = 0; ///< largest first residual of a step so far
   };
 } // namespace valsalva::structure
