@@ -200,4 +200,13 @@ namespace valsalva::io
       s << total << "s";
     return s.str();
   }
+
+  void write_parameters(const dealii::ParameterHandler &prm, const std::string &filename, MPI_Comm comm)
+  {
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::ofstream used(filename);
+        prm.print_parameters(used, dealii::ParameterHandler::ShortPRM);
+      }
+  }
 } // namespace valsalva::io

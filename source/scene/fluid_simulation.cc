@@ -265,11 +265,7 @@ namespace valsalva
     };
     const std::string directory = scene_parameters_.output_directory;
     io::create_directory(directory, comm_);
-    if (Utilities::MPI::this_mpi_process(comm_) == 0)
-      {
-        std::ofstream used(directory + "/parameters.prm");
-        scene_.prm().print_parameters(used, ParameterHandler::ShortPRM);
-      }
+    io::write_parameters(scene_.prm(), directory + "/parameters.prm", comm_);
 
     std::vector<std::string> columns = {"step", "time", "dt", "linear_iterations", "kinetic_energy",
                                         "max_velocity", "divergence_l2", "step_wall_time", "cells", "cfl"};

@@ -115,7 +115,7 @@ namespace valsalva
   template <int dim>
   void StructureSimulation<dim>::write_fields(const BuiltPart &p, const structure::ElasticForces<dim> &forces,
                                               const std::string &directory, const unsigned int step,
-                                              io::PvdRecord &record) const
+                                              const double load_factor, io::PvdRecord &record) const
   {
     const auto &part = *p.part;
     DataOut<dim> data_out;
@@ -171,7 +171,7 @@ namespace valsalva
     // Hexahedra of degree 2 are subdivided to show the quadratic field; simplices at their vertices.
     data_out.build_patches(part.mapping(), part.discretisation().simplex() ? 1 : part.discretisation().degree());
     const std::string piece = data_out.write_vtu_with_pvtu_record(directory + "/", part.name(), step, comm_, 4);
-    record.add(step, piece);
+    record.add(load_factor, piece); // ParaView's time axis is the load factor
   }
 
   template <int dim>
@@ -267,6 +267,7 @@ namespace valsalva
     const unsigned int   total     = n_runs * parts_.size() * structure.solver.load_steps;
     unsigned int         done      = 0;
     io::create_directory(top, comm_);
+    io::write_parameters(scene_.prm(), top + "/parameters.prm", comm_);
     try
       {
         for (unsigned int r = 0; r < n_runs; ++r)
@@ -290,10 +291,10 @@ namespace valsalva
                 io::PvdRecord                       record(directory + "/" + p.part->name() + ".pvd", comm_);
                 log_ << "Run " << r + 1 << "/" << n_runs << " (" << run_names_.back() << "), part "
                      << p.part->name() << ": " << materials.begin()->second.description << std::endl;
-                write_fields(p, forces, directory, 0, record);
+                write_fields(p, forces, directory, 0, 0.0, record);
                 solver.solve([&](const structure::LoadStepRecord &step) {
                   results_[r][k].push_back(summarise(p, forces, step));
-                  write_fields(p, forces, directory, step.step, record);
+                  write_fields(p, forces, directory, step.step, step.load_factor, record);
                   wall_time_ = timer.wall_time();
                   write_summary("running", "");
                   ++done;

@@ -5,6 +5,7 @@
  * field output, and a small JSON summary. Only rank 0 writes.
  */
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 
 #include <fstream>
 #include <map>
@@ -64,4 +65,7 @@ namespace valsalva::io
 
   /// A duration for progress lines: "42s", "3m07s", "1h05m".
   std::string format_duration(const double seconds);
+
+  /// The complete parameter set a run used, as a .prm file (rank 0 writes).
+  void write_parameters(const dealii::ParameterHandler &prm, const std::string &filename, MPI_Comm comm);
 } // namespace valsalva::io

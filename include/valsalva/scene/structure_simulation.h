@@ -54,7 +54,7 @@ namespace valsalva
     StepSummary summarise(const BuiltPart &part, const structure::ElasticForces<dim> &forces,
                           const structure::LoadStepRecord &record) const;
     void write_fields(const BuiltPart &part, const structure::ElasticForces<dim> &forces, const std::string &directory,
-                      const unsigned int step, io::PvdRecord &record) const;
+                      const unsigned int step, const double load_factor, io::PvdRecord &record) const;
     void write_summary(const std::string &status, const std::string &error) const;
 
     Scene                                   &scene_;
