@@ -7,6 +7,8 @@
 //     axis, and the two lateral stretches found by Newton's method from P_ll = 0 at one point.
 // Expected: the two agree within 1% (the criterion) at every load step; the FE block
 // represents the homogeneous field exactly, so the difference is the solvers' tolerance.
+// The along-fibre case is repeated in 2d (plane strain: F_33 = 1, one lateral stretch), which
+// checks the 2d embedding of the 3d laws.
 // Also Newton's quadratic convergence in the FE scenes: in the asymptotic range
 // (r_k / r_0 < 1e-4, r_{k+1} / r_0 above round-off at 1e-13), r_{k+1} / r_0 <= C (r_k / r_0)^2
 // with C <= 1000; a merely linear rate q would give C = q / (r_k / r_0) > 1e4 q.
@@ -14,6 +16,10 @@
 #include <valsalva/scene/scene.h>
 #include <valsalva/scene/structure_simulation.h>
 #include <valsalva/structure/material_laws.h>
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include "../tests.h"
 
@@ -25,15 +31,16 @@ using testing::out;
 
 namespace
 {
-  /// P_aa of the homogeneous uniaxial state with stretch lambda along axis a (lateral P = 0).
+  /// P_aa of the homogeneous uniaxial state with stretch lambda along axis a and P = 0 in the
+  /// @p lateral directions (two in 3d; one in plane strain, where F_33 = 1).
   double direct_nominal_stress(const MaterialLaw &law, const VolumetricPenalty &penalty, const unsigned int axis,
-                               const double lambda)
+                               const double lambda, const std::vector<unsigned int> &lateral)
   {
-    const FibreFrame   frame = FibreFrame::standard(); // v1 = x, v2 = y, as the scenes set
-    const unsigned int l[2]  = {(axis + 1) % 3, (axis + 2) % 3};
-    Tensor<2, 3>       F;
-    F[axis][axis] = lambda;
-    F[l[0]][l[0]] = F[l[1]][l[1]] = 1 / std::sqrt(lambda);
+    const FibreFrame frame = FibreFrame::standard(); // v1 = x, v2 = y, as the scenes set
+    Tensor<2, 3>     F     = unit_symmetric_tensor<3>();
+    F[axis][axis]          = lambda;
+    for (const unsigned int l : lateral)
+      F[l][l] = 1 / std::sqrt(lambda);
     Tensor<2, 3> P, P_vol;
     Tensor<4, 3> A, A_vol;
     for (unsigned int it = 0; it < 50; ++it)
@@ -42,14 +49,24 @@ namespace
         penalty.stress_and_tangent(F, frame, P_vol, A_vol);
         P += P_vol;
         A += A_vol;
-        const double g0 = P[l[0]][l[0]], g1 = P[l[1]][l[1]];
-        if (std::abs(g0) + std::abs(g1) < 1e-9 * std::abs(P[axis][axis]) + 1e-12)
+        // Newton on g_m = P_{l_m l_m} for the lateral stretches F_{l_m l_m}.
+        const unsigned int n = lateral.size();
+        FullMatrix<double> J(n, n);
+        Vector<double>     g(n), step(n);
+        double             size = 0;
+        for (unsigned int m = 0; m < n; ++m)
+          {
+            g(m) = P[lateral[m]][lateral[m]];
+            size += std::abs(g(m));
+            for (unsigned int k = 0; k < n; ++k)
+              J(m, k) = A[lateral[m]][lateral[m]][lateral[k]][lateral[k]];
+          }
+        if (size < 1e-9 * std::abs(P[axis][axis]) + 1e-12)
           break;
-        const double a = A[l[0]][l[0]][l[0]][l[0]], b = A[l[0]][l[0]][l[1]][l[1]];
-        const double c = A[l[1]][l[1]][l[0]][l[0]], d = A[l[1]][l[1]][l[1]][l[1]];
-        const double det = a * d - b * c;
-        F[l[0]][l[0]] -= (d * g0 - b * g1) / det;
-        F[l[1]][l[1]] -= (-c * g0 + a * g1) / det;
+        J.gauss_jordan();
+        J.vmult(step, g);
+        for (unsigned int m = 0; m < n; ++m)
+          F[lateral[m]][lateral[m]] -= step(m);
       }
     return P[axis][axis];
   }
@@ -64,48 +81,75 @@ namespace
   }
 } // namespace
 
+struct Case
+{
+  std::string               name;
+  unsigned int              axis;
+  unsigned int              far_face;
+  std::vector<unsigned int> lateral;
+  bool                      plane_strain;
+};
+
+/// Runs the scene of @p c and compares every step with the direct solve; returns the worst
+/// Newton constant of its steps.
+template <int dim>
+double check_case(const Case &c, const std::string &file)
+{
+  Scene                    scene(file);
+  std::ostringstream       log;
+  StructureSimulation<dim> simulation(scene, MPI_COMM_WORLD, log);
+  simulation.run();
+  double worst_newton = 0;
+  for (unsigned int r = 0; r < simulation.run_names().size(); ++r)
+    {
+      const std::string      &set = simulation.run_names()[r];
+      const DriessenLeaflet   law(DriessenParameters::named(set), MatrixSubtraction::stress_free);
+      const VolumetricPenalty penalty(1000 * units::kPa);
+      double                  worst = 0;
+      const auto             &steps = simulation.results()[r][0];
+      for (const auto &s : steps)
+        {
+          const auto  &b       = s.record.boundaries.at(c.far_face);
+          const double stretch = 1 + b.mean_displacement[c.axis] / b.mean_position[c.axis];
+          // In 2d the reaction is per unit depth and the area a length: the same nominal stress.
+          const double fe     = b.force[c.axis] / b.area;
+          const double direct = direct_nominal_stress(law, penalty, c.axis, stretch, c.lateral);
+          worst               = std::max(worst, std::abs(fe - direct) / std::abs(direct));
+          worst_newton        = std::max(worst_newton, quadratic_constant(s.record.residual_norms));
+          if (s.record.step == steps.size())
+            std::cerr << file << " " << set << ": stretch " << stretch << " FE " << fe / units::kPa << " kPa, direct "
+                      << direct / units::kPa << " kPa" << std::endl;
+        }
+      out() << c.name << " fibres" << (c.plane_strain ? " (2d, plane strain)" : "") << ", " << set << ": "
+            << steps.size() << " load steps to stretch 1.3" << std::endl;
+      check_range("  max relative difference FE vs direct", worst, 0, 0.01);
+    }
+  return worst_newton;
+}
+
 int main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  struct Case
-  {
-    std::string  name;
-    unsigned int axis;
-    unsigned int far_face;
-  };
-  double worst_newton = 0;
-  for (const Case &c : {Case{"along", 0, 1}, Case{"across", 1, 3}})
+  double                           worst_newton = 0;
+  for (const Case &c : {Case{"along", 0, 1, {1, 2}, false}, Case{"across", 1, 3, {0, 2}, false},
+                        Case{"along", 0, 1, {1}, true}})
     {
-      const std::string file = "uniaxial_" + c.name + ".prm";
-      if (testing::is_root())
-        std::ofstream(file) << testing::shipped_scene("prm/structure/uniaxial_" + c.name + "_fibres.prm", "output_" + c.name);
-      MPI_Barrier(MPI_COMM_WORLD);
-      Scene                  scene(file);
-      std::ostringstream     log;
-      StructureSimulation<3> simulation(scene, MPI_COMM_WORLD, log);
-      simulation.run();
-      for (unsigned int r = 0; r < simulation.run_names().size(); ++r)
+      const std::string name = c.name + (c.plane_strain ? "_plane_strain" : "");
+      const std::string file = "uniaxial_" + name + ".prm";
+      std::string text = testing::shipped_scene("prm/structure/uniaxial_" + c.name + "_fibres.prm", "output_" + name);
+      if (c.plane_strain)
         {
-          const std::string       &set = simulation.run_names()[r];
-          const DriessenLeaflet    law(DriessenParameters::named(set), MatrixSubtraction::stress_free);
-          const VolumetricPenalty  penalty(1000 * units::kPa);
-          double                   worst = 0;
-          const auto              &steps = simulation.results()[r][0];
-          for (const auto &s : steps)
-            {
-              const auto  &b       = s.record.boundaries.at(c.far_face);
-              const double stretch = 1 + b.mean_displacement[c.axis] / b.mean_position[c.axis];
-              const double fe      = b.force[c.axis] / b.area;
-              const double direct  = direct_nominal_stress(law, penalty, c.axis, stretch);
-              worst                = std::max(worst, std::abs(fe - direct) / std::abs(direct));
-              worst_newton         = std::max(worst_newton, quadratic_constant(s.record.residual_norms));
-              if (s.record.step == steps.size())
-                std::cerr << c.name << " " << set << ": stretch " << stretch << " FE " << fe / units::kPa
-                          << " kPa, direct " << direct / units::kPa << " kPa" << std::endl;
-            }
-          out() << c.name << " fibres, " << set << ": " << steps.size() << " load steps to stretch 1.3" << std::endl;
-          check_range("  max relative difference FE vs direct", worst, 0, 0.01);
+          // The same block in 2d (plane strain, F_33 = 1): a square on the symmetry lines x = 0, y = 0.
+          text = testing::replace(text, "set Dimension        = 3", "set Dimension = 2");
+          text = testing::replace(text, "0, 0, 0 : 1, 1, 1 : true", "0, 0 : 1, 1 : true");
+          text = testing::replace(text, "set Boundary ids        = 0, 1, 2, 4", "set Boundary ids = 0, 1, 2");
+          text = testing::replace(text, "      subsection Boundary 4\n        set Type = symmetry\n      end\n", "");
+          text = testing::replace(text, "0.3, free, free", "0.3, free");
         }
+      if (testing::is_root())
+        std::ofstream(file) << text;
+      MPI_Barrier(MPI_COMM_WORLD);
+      worst_newton = std::max(worst_newton, c.plane_strain ? check_case<2>(c, file) : check_case<3>(c, file));
     }
   std::cerr << "worst Newton constant " << worst_newton << std::endl;
   check_range("Newton: r_{k+1}/r_0 <= C (r_k/r_0)^2 with C", worst_newton, 0, 1000);
