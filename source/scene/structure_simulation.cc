@@ -72,12 +72,11 @@ namespace valsalva
 
   template <int dim>
   typename StructureSimulation<dim>::StepSummary
-  StructureSimulation<dim>::summarise(const BuiltPart &p, const structure::ElasticForces<dim> &forces,
+  StructureSimulation<dim>::summarise(const BuiltPart &p, const structure::CellQuantities &cells,
                                       const structure::LoadStepRecord &record) const
   {
     StepSummary s;
     s.record = record;
-    const auto    cells = forces.cell_quantities(p.part->displacement());
     const auto   &fe    = p.part->fe();
     FEValues<dim> volume_values(p.part->mapping(), fe, p.part->quadrature(), update_JxW_values);
     // |d| at the support points of the element (its nodes).
@@ -113,7 +112,7 @@ namespace valsalva
   }
 
   template <int dim>
-  void StructureSimulation<dim>::write_fields(const BuiltPart &p, const structure::ElasticForces<dim> &forces,
+  void StructureSimulation<dim>::write_fields(const BuiltPart &p, const structure::CellQuantities &cells,
                                               const std::string &directory, const unsigned int step,
                                               const double load_factor, io::PvdRecord &record) const
   {
@@ -125,7 +124,6 @@ namespace valsalva
     data_out.add_data_vector(part.dof_handler(), part.displacement(), names, vector_parts);
 
     // Cell data: scalars as cell vectors, the fibre frame as a piecewise-constant vector field.
-    const auto    cells = forces.cell_quantities(part.displacement());
     Vector<float> material(part.triangulation().n_active_cells()), subdomain(material.size());
     std::unique_ptr<FiniteElement<dim>> dg0;
     if (part.discretisation().simplex())
@@ -291,10 +289,11 @@ namespace valsalva
                 io::PvdRecord                       record(directory + "/" + p.part->name() + ".pvd", comm_);
                 log_ << "Run " << r + 1 << "/" << n_runs << " (" << run_names_.back() << "), part "
                      << p.part->name() << ": " << materials.begin()->second.description << std::endl;
-                write_fields(p, forces, directory, 0, 0.0, record);
+                write_fields(p, forces.cell_quantities(p.part->displacement()), directory, 0, 0.0, record);
                 solver.solve([&](const structure::LoadStepRecord &step) {
-                  results_[r][k].push_back(summarise(p, forces, step));
-                  write_fields(p, forces, directory, step.step, step.load_factor, record);
+                  const auto cells = forces.cell_quantities(p.part->displacement());
+                  results_[r][k].push_back(summarise(p, cells, step));
+                  write_fields(p, cells, directory, step.step, step.load_factor, record);
                   wall_time_ = timer.wall_time();
                   write_summary("running", "");
                   ++done;

@@ -51,9 +51,9 @@ namespace valsalva
       std::unique_ptr<structure::FibreField<dim>>      fibres;
     };
 
-    StepSummary summarise(const BuiltPart &part, const structure::ElasticForces<dim> &forces,
+    StepSummary summarise(const BuiltPart &part, const structure::CellQuantities &cells,
                           const structure::LoadStepRecord &record) const;
-    void write_fields(const BuiltPart &part, const structure::ElasticForces<dim> &forces, const std::string &directory,
+    void write_fields(const BuiltPart &part, const structure::CellQuantities &cells, const std::string &directory,
                       const unsigned int step, const double load_factor, io::PvdRecord &record) const;
     void write_summary(const std::string &status, const std::string &error) const;
 
