@@ -6,7 +6,9 @@ element kinds, reads summary.json and writes doc/leaflet-refinement.md: max disp
 and max fibre stretch, max von Mises stress, DoFs, load steps, Newton iterations and wall time.
 The finest mesh is the reference for the relative differences.
 
-    bench/leaflet_refinement.py [--set "fresh"] [--quick]   (from the repository root, after scripts/setup)
+    bench/leaflet_refinement.py [--set "fresh"] [--quick] [--reuse]   (from the repository root, after scripts/setup)
+
+--reuse keeps the results of cases whose scene and completed summary.json are already in output/.
 """
 import json
 import re
@@ -29,17 +31,28 @@ def run(element, cells, parameter_set):
     text = re.sub(r"set Element *=.*", f"set Element = {element}", text)
     text = re.sub(r"set Parameter set *=.*", f"set Parameter set = {parameter_set}", text)
     scene = WORK / f"{tag}.prm"
+    summary_file = out / "summary.json"
+    if "--reuse" in sys.argv and scene.exists() and scene.read_text() == text and summary_file.exists():
+        old = json.loads(summary_file.read_text())
+        if old["status"] == "completed":
+            return summarise(element, cells, old, None)
+        if old["status"] == "failed":
+            return dict(element=element, cells=cells, failed=old["error"].strip()[:160], wall=old["wall_time"])
     scene.write_text(text)
     start = time.time()
     result = subprocess.run([str(VALSALVA), str(scene)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     elapsed = time.time() - start
     if result.returncode != 0:
         return dict(element=element, cells=cells, failed=result.stderr.strip().splitlines()[-1][:160], wall=elapsed)
-    summary = json.loads((out / "summary.json").read_text())
+    return summarise(element, cells, json.loads(summary_file.read_text()), elapsed)
+
+
+def summarise(element, cells, summary, elapsed):
     steps = summary["runs"][0]["parts"][0]["steps"]
     last = steps[-1]
     return dict(element=element, cells=cells, dofs=summary["parts"][0]["dofs"], steps=len(steps),
-                newton=sum(s["newton_iterations"] for s in steps), wall=elapsed,
+                newton=sum(s["newton_iterations"] for s in steps),
+                wall=elapsed if elapsed is not None else summary["wall_time"],
                 d=last["max_displacement_cm"], mean_stretch=last["mean_fibre_stretch"],
                 max_stretch=last["max_fibre_stretch"], von_mises=last["max_von_mises_kPa"])
 
@@ -48,19 +61,22 @@ def main():
     parameter_set = sys.argv[sys.argv.index("--set") + 1] if "--set" in sys.argv else "fresh"
     quick = "--quick" in sys.argv
     WORK.mkdir(parents=True, exist_ok=True)
-    meshes = ["6, 4, 1", "12, 8, 1"] if quick else ["6, 4, 1", "12, 8, 1", "18, 12, 1"]
-    cases = [("P2", m) for m in meshes] + [("Q2", m) for m in ("12, 8, 1", "24, 16, 1")]
+    # P2 is the shipped element; Q2 hexahedra reach finer meshes at the same cost (fewer DoFs
+    # per cell, a smaller direct factorisation), so they give the reference.
+    cases = [("P2", "6, 4, 1"), ("P2", "12, 8, 1"), ("Q2", "12, 8, 1"), ("Q2", "24, 16, 1")]
+    if not quick:
+        cases.append(("Q2", "36, 24, 1"))
     rows = []
     for element, cells in cases:
         rows.append(run(element, cells, parameter_set))
         print(rows[-1], flush=True)
-    reference = rows[len(meshes) - 1]  # the finest P2 mesh
+    reference = [r for r in rows if "failed" not in r][-1]  # the finest Q2 mesh that reached full load
     lines = [
         "# Idealised leaflet under 80 mmHg: mesh convergence and cost",
         "",
         f"`bench/leaflet_refinement.py --set \"{parameter_set}\"`; scene `prm/structure/leaflet_pressure.prm` "
         "(attachment, commissures and free edge held; stress-free Driessen form, beta 1 MPa). "
-        f"Relative differences against the finest P2 mesh ({reference['cells']}). "
+        f"Relative differences against the finest Q2 mesh that reached full load ({reference['cells']}). "
         "Wall time of the whole quasi-static run (load stepping, direct solver) on the machine of doc/performance.md.",
         "",
         "| element | cells across, up, through | DoFs | load steps | Newton its | max |d| (cm) | diff | mean fibre stretch | diff | max fibre stretch | max von Mises (kPa) | wall (s) |",
