@@ -55,12 +55,7 @@ int main(int argc, char **argv)
       d.mesh.generator_name      = "idealised_leaflet";
       d.mesh.generator_arguments = "1.2 : 1.4 : 0.25 : 0.05 : 57 : " + c.cells;
       Part<3>         part("leaflet", d, MPI_COMM_WORLD);
-      FibreParameters fp;
-      fp.source          = "Poisson";
-      fp.attachment_ids  = {1};
-      fp.free_edge_ids   = {2};
-      fp.ventricular_ids = {3};
-      fp.aortic_ids      = {4};
+      const FibreParameters fp = FibreParameters::idealised_leaflet();
       const FibreField<3> fibres(part, fp);
       MaterialMap         materials;
       Material            m;

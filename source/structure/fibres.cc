@@ -78,6 +78,17 @@ namespace valsalva::structure
       }
   }
 
+  FibreParameters FibreParameters::idealised_leaflet()
+  {
+    FibreParameters p;
+    p.source          = "Poisson";
+    p.attachment_ids  = {1};
+    p.free_edge_ids   = {2};
+    p.ventricular_ids = {3};
+    p.aortic_ids      = {4};
+    return p;
+  }
+
   template <int dim>
   FibreField<dim>::FibreField(const Part<dim> &part, const FibreParameters &parameters)
     : part_(part)

@@ -154,12 +154,7 @@ int main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   {
     Part<3> leaflet("leaflet", discretisation("P2", "idealised_leaflet", "1.2 : 1.4 : 0.25 : 0.05 : 57 : 6, 4, 1"), MPI_COMM_WORLD);
-    FibreParameters fp;
-    fp.source          = "Poisson";
-    fp.attachment_ids  = {1};
-    fp.free_edge_ids   = {2};
-    fp.ventricular_ids = {3};
-    fp.aortic_ids      = {4};
+    const FibreParameters fp = FibreParameters::idealised_leaflet();
     const FibreField<3> fibres(leaflet, fp);
     MaterialMap         materials;
     Material            m;

@@ -88,12 +88,7 @@ int main(int argc, char **argv)
       const auto ids = collect_boundary_ids(part.triangulation());
       out() << "  boundary ids: " << format_boundary_ids(ids) << std::endl;
 
-      FibreParameters fp;
-      fp.source          = "Poisson";
-      fp.attachment_ids  = {1};
-      fp.free_edge_ids   = {2};
-      fp.ventricular_ids = {3};
-      fp.aortic_ids      = {4};
+      const FibreParameters fp = FibreParameters::idealised_leaflet();
       const FibreField<3> fibres(part, fp);
       const auto         &frames = fibres.frames(part.quadrature());
       double              orthonormality = 0;

@@ -28,6 +28,9 @@ namespace valsalva::structure
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
+    /// Poisson fibres on the ids of the idealised_leaflet generator (1 attachment, 2 free edge,
+    /// 3 ventricular, 4 aortic face).
+    static FibreParameters idealised_leaflet();
   };
 
   template <int dim>
