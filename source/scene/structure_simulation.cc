@@ -262,8 +262,7 @@ namespace valsalva
     const auto          &structure = scene_.structure();
     const std::string    top       = scene_.parameters().output_directory;
     const unsigned int   n_runs    = structure.n_runs();
-    const unsigned int   total     = n_runs * parts_.size() * structure.solver.load_steps;
-    unsigned int         done      = 0;
+    const double         n_solves  = n_runs * parts_.size();
     io::create_directory(top, comm_);
     io::write_parameters(scene_.prm(), top + "/parameters.prm", comm_);
     try
@@ -296,7 +295,8 @@ namespace valsalva
                   write_fields(p, cells, directory, step.step, step.load_factor, record);
                   wall_time_ = timer.wall_time();
                   write_summary("running", "");
-                  ++done;
+                  // Progress by load factor: load steps vary in number (cut-backs, growing increments).
+                  const double progress = (r * parts_.size() + k + step.load_factor) / n_solves;
                   const auto        &s = results_[r][k].back();
                   std::ostringstream line;
                   line << "  step " << step.step << "  load " << std::setprecision(4) << step.load_factor
@@ -304,7 +304,7 @@ namespace valsalva
                        << std::setprecision(2) << step.residual_norms.front() << " -> " << step.residual_norms.back()
                        << ")  max|d| " << std::setprecision(4) << s.max_displacement << " cm  elapsed "
                        << io::format_duration(wall_time_) << "  ETA "
-                       << io::format_duration(wall_time_ / std::max(done, 1u) * (total > done ? total - done : 0));
+                       << io::format_duration(wall_time_ / progress * (1 - progress));
                   log_ << line.str() << std::endl;
                 });
               }
