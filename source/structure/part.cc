@@ -64,6 +64,18 @@ namespace valsalva::structure
     }
   } // namespace
 
+  PartDiscretisation PartDiscretisation::generated(const std::string &element, const std::string &generator,
+                                                  const std::string &arguments, const unsigned int refinements)
+  {
+    PartDiscretisation d;
+    d.element                  = element;
+    d.mesh.source              = "generator";
+    d.mesh.generator_name      = generator;
+    d.mesh.generator_arguments = arguments;
+    d.mesh.global_refinements  = refinements;
+    return d;
+  }
+
   template <int dim>
   Part<dim>::Part(const std::string &name, const PartDiscretisation &d, MPI_Comm comm)
     : name_(name)

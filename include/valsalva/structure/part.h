@@ -30,6 +30,9 @@ namespace valsalva::structure
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
+    /// A discretisation on a deal.II generator mesh (tests, benches and generated scenes).
+    static PartDiscretisation generated(const std::string &element, const std::string &generator,
+                                        const std::string &arguments, const unsigned int refinements = 0);
     bool        simplex() const { return element[0] == 'P'; }
     unsigned int degree() const { return element[1] - '0'; }
   };

@@ -1,0 +1,122 @@
+#pragma once
+/**
+ * The immersed coupling of one Lagrangian part with the Eulerian fluid: interpolation of the
+ * fluid velocity to the part's Lagrangian points (then, by an L2 projection, to the part's
+ * velocity field) and spreading of the part's force density to the fluid's momentum
+ * right-hand side. Both use the same weights, so spreading is the exact adjoint of
+ * interpolation: <spread(F), u> = sum_l w_l F(X_l) . interpolate(u)(X_l).
+ *
+ * Kernels:
+ *  - variational: the fluid's shape functions at the points, U(X_l) = sum_i u_i phi_i(X_l);
+ *  - IB_3, IB_4, IB_6: a regularized delta between each point and the fluid's quadrature points,
+ *    U(X_l) = sum_q u(x_q) K_lq with K_lq = delta_h(x_q - X_l) JxW_q (a_l + b_l . (x_q - X_l)).
+ *    The width h is the finest Eulerian node spacing (cell size / velocity degree; the parts
+ *    live in the finest band of the mesh). The linear correction (a_l, b_l) makes the discrete
+ *    zeroth and first moments exact on the unstructured quadrature points (and where the kernel
+ *    is cut by a wall), so total force and torque are kept by spreading and constant and linear
+ *    velocities are reproduced by interpolation.
+ *
+ * Distributed: the part's points are gathered on every rank; each rank works on its own fluid
+ * cells and the partial point values are summed over ranks. The point-to-cell search keeps a
+ * margin and is redone only when a point moved more than that margin since the last search.
+ */
+#include <valsalva/coupling/delta_kernels.h>
+#include <valsalva/coupling/lagrangian_points.h>
+#include <valsalva/structure/part.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <memory>
+#include <vector>
+
+namespace valsalva::coupling
+{
+  struct CouplingParameters
+  {
+    Kernel       kernel        = Kernel::ib4;
+    double       point_density = 2;   ///< Lagrangian points per Eulerian spacing
+    unsigned int min_points    = 0;   ///< per direction; 0: element degree + 1
+    double       search_margin = 0.5; ///< in Eulerian spacings: movement allowed between searches
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
+  };
+
+  template <int dim>
+  class ImmersedCoupling
+  {
+  public:
+    /// @p hanging_node_constraints of the fluid: spread forces on hanging nodes go to their masters.
+    ImmersedCoupling(const CouplingParameters &parameters, const structure::Part<dim> &part,
+                     const dealii::DoFHandler<dim> &fluid_dofs, const dealii::Mapping<dim> &fluid_mapping,
+                     const dealii::AffineConstraints<double> &hanging_node_constraints);
+
+    /// After the fluid mesh changed: recomputes the spacing and forgets the search.
+    void reinit();
+    /// Places the points in the configuration X + @p d (with ghosts): adapts the element
+    /// rules, searches again if needed and computes the kernel weights.
+    void move_points(const dealii::TrilinosWrappers::MPI::Vector &d);
+
+    /// rhs += the spread of the force density @p F (FE field of the part, with ghosts); @p rhs
+    /// has the layout of the fluid's velocity block (without ghosts).
+    void spread(const dealii::TrilinosWrappers::MPI::Vector &F, dealii::TrilinosWrappers::MPI::Vector &rhs) const;
+    /// b_i = int phi_i . U dX with U the fluid velocity of @p solution (with ghosts) at the points:
+    /// the right-hand side of the L2 projection to the part's velocity field.
+    void interpolate(const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                     dealii::TrilinosWrappers::MPI::Vector             &b) const;
+
+    /// The same at point level (this rank's points, LagrangianPoints order).
+    void spread_point_values(const std::vector<dealii::Tensor<1, dim>> &F,
+                             dealii::TrilinosWrappers::MPI::Vector     &rhs) const;
+    std::vector<dealii::Tensor<1, dim>>
+    interpolate_point_values(const dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
+
+    const LagrangianPoints<dim> &points() const { return points_; }
+    /// The Eulerian spacing dx (and kernel width h).
+    double       spacing() const { return spacing_; }
+    unsigned int n_searches() const { return n_searches_; }
+    unsigned int n_global_points() const { return all_positions_.size(); }
+    const CouplingParameters &parameters() const { return parameters_; }
+
+  private:
+    /// Fluid cells of this rank with the (global) points that may touch them.
+    struct CellCandidates
+    {
+      typename dealii::DoFHandler<dim>::active_cell_iterator cell;
+      std::vector<unsigned int>                              points;
+      /// variational: the unit coordinates of the points inside the cell (others are dropped).
+      std::vector<dealii::Point<dim>> unit_points;
+    };
+
+    void search();
+    /// Kernels: the moment corrections of every point; variational: which points each cell holds.
+    void compute_weights();
+    /// K_lq for candidate @p k of a cell whose quadrature points are @p x and weights @p JxW.
+    double kernel_weight(const unsigned int l, const dealii::Point<dim> &x, const double JxW) const;
+
+    const CouplingParameters                &parameters_;
+    const structure::Part<dim>              &part_;
+    const dealii::DoFHandler<dim>           &fluid_dofs_;
+    const dealii::Mapping<dim>              &fluid_mapping_;
+    const dealii::AffineConstraints<double> &hanging_node_constraints_;
+    MPI_Comm                                 comm_;
+    LagrangianPoints<dim>                    points_;
+    double                                   spacing_ = 0;
+
+    std::vector<dealii::Point<dim>> all_positions_;  ///< every rank's points, rank by rank
+    std::vector<double>             all_weights_;
+    unsigned int                    first_local_ = 0; ///< this rank's first point in all_positions_
+    std::vector<dealii::Point<dim>> searched_positions_;
+    std::vector<CellCandidates>     candidates_;
+    bool                            search_valid_ = false;
+    unsigned int                    n_searches_   = 0;
+    /// Kernels: a_l and b_l of the linear moment correction; variational: 1 / (cells holding l).
+    std::vector<double>                 correction_a_;
+    std::vector<dealii::Tensor<1, dim>> correction_b_;
+  };
+} // namespace valsalva::coupling

@@ -1,0 +1,390 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
+#include <valsalva/coupling/immersed_coupling.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/boost_adaptors/bounding_box.h>
+#include <deal.II/boost_adaptors/point.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/numerics/rtree.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace valsalva::coupling
+{
+  using namespace dealii;
+
+  void CouplingParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry("Kernel", "IB_4", Patterns::Selection(kernel_names()),
+                      "How the part is coupled to the fluid: variational (the fluid's shape functions at the "
+                      "Lagrangian points) or a regularized delta kernel IB_3, IB_4, IB_6 of width one Eulerian "
+                      "node spacing. The paper uses IB_3 for the wall and IB_6 for the leaflets.");
+    prm.declare_entry("Point density", "2", Patterns::Double(0),
+                      "Lagrangian quadrature points per Eulerian node spacing along the longest deformed edge "
+                      "of each element (IBAMR's rule; 2 keeps points about half a spacing apart).");
+    prm.declare_entry("Minimum points", "0", Patterns::Integer(0),
+                      "Fewest Gauss points per direction of an element's coupling rule; 0: degree + 1.");
+    prm.declare_entry("Search margin", "0.5", Patterns::Double(0),
+                      "How far (in Eulerian node spacings) points may move before the point-to-cell search "
+                      "is redone.");
+  }
+
+  void CouplingParameters::parse_parameters(ParameterHandler &prm, const std::string &path)
+  {
+    kernel        = parse_kernel(path + "/Kernel", prm.get("Kernel"));
+    point_density = prm.get_double("Point density");
+    check_positive(path + "/Point density", point_density);
+    min_points    = prm.get_integer("Minimum points");
+    search_margin = prm.get_double("Search margin");
+    check_positive(path + "/Search margin", search_margin);
+  }
+
+  template <int dim>
+  ImmersedCoupling<dim>::ImmersedCoupling(const CouplingParameters &parameters, const structure::Part<dim> &part,
+                                          const DoFHandler<dim> &fluid_dofs, const Mapping<dim> &fluid_mapping,
+                                          const AffineConstraints<double> &hanging_node_constraints)
+    : parameters_(parameters)
+    , part_(part)
+    , fluid_dofs_(fluid_dofs)
+    , fluid_mapping_(fluid_mapping)
+    , hanging_node_constraints_(hanging_node_constraints)
+    , comm_(part.comm())
+    , points_(part, parameters.point_density, parameters.min_points)
+  {
+    reinit();
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::reinit()
+  {
+    const unsigned int degree = fluid_dofs_.get_fe().base_element(0).degree;
+    double             finest = std::numeric_limits<double>::max();
+    for (const auto &cell : fluid_dofs_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        finest = std::min(finest, cell->minimum_vertex_distance());
+    spacing_      = Utilities::MPI::min(finest, comm_) / degree;
+    search_valid_ = false;
+    candidates_.clear();
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::move_points(const TrilinosWrappers::MPI::Vector &d)
+  {
+    const bool rules_changed = points_.update(d, spacing_);
+    const auto gathered      = Utilities::MPI::all_gather(comm_, points_.positions());
+    const auto gathered_w    = Utilities::MPI::all_gather(comm_, points_.weights());
+    all_positions_.clear();
+    all_weights_.clear();
+    const unsigned int rank = Utilities::MPI::this_mpi_process(comm_);
+    for (unsigned int r = 0; r < gathered.size(); ++r)
+      {
+        if (r == rank)
+          first_local_ = all_positions_.size();
+        all_positions_.insert(all_positions_.end(), gathered[r].begin(), gathered[r].end());
+        all_weights_.insert(all_weights_.end(), gathered_w[r].begin(), gathered_w[r].end());
+      }
+
+    bool redo = rules_changed || !search_valid_ || searched_positions_.size() != all_positions_.size();
+    if (!redo)
+      for (unsigned int l = 0; l < all_positions_.size() && !redo; ++l)
+        redo = all_positions_[l].distance(searched_positions_[l]) > parameters_.search_margin * spacing_;
+    if (redo)
+      search();
+    compute_weights();
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::search()
+  {
+    const auto   tree  = pack_rtree_of_indices(all_positions_);
+    const double reach = (half_support(parameters_.kernel) + parameters_.search_margin) * spacing_ * (1 + 1e-10);
+    candidates_.clear();
+    for (const auto &cell : fluid_dofs_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          auto box = fluid_mapping_.get_bounding_box(cell);
+          box.extend(reach);
+          std::vector<unsigned int> found;
+          tree.query(boost::geometry::index::intersects(box), std::back_inserter(found));
+          if (!found.empty())
+            {
+              std::sort(found.begin(), found.end());
+              candidates_.push_back({cell, std::move(found), {}});
+            }
+        }
+    searched_positions_ = all_positions_;
+    search_valid_       = true;
+    ++n_searches_;
+  }
+
+  template <int dim>
+  double ImmersedCoupling<dim>::kernel_weight(const unsigned int l, const Point<dim> &x, const double JxW) const
+  {
+    const Tensor<1, dim> y = x - all_positions_[l];
+    const double         k = delta<dim>(parameters_.kernel, y, spacing_);
+    if (k == 0)
+      return 0;
+    return k * JxW * (correction_a_[l] + correction_b_[l] * (y / spacing_));
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::compute_weights()
+  {
+    const unsigned int n = all_positions_.size();
+    auto               outside_message = [&](const unsigned int l) {
+      std::ostringstream s;
+      s << "Part " << part_.name() << ": the Lagrangian point " << all_positions_[l]
+        << " is outside the fluid domain (no fluid cell within the reach of the coupling kernel "
+        << kernel_name(parameters_.kernel) << "). Keep the parts inside the fluid mesh, away from its boundary.";
+      return s.str();
+    };
+    if (parameters_.kernel == Kernel::variational)
+      {
+        std::vector<double> holders(n, 0.0);
+        for (auto &c : candidates_)
+          {
+            c.unit_points.assign(c.points.size(), Point<dim>());
+            for (unsigned int k = 0; k < c.points.size(); ++k)
+              {
+                const unsigned int l = c.points[k];
+                Point<dim>         unit;
+                bool               inside = false;
+                try
+                  {
+                    unit   = fluid_mapping_.transform_real_to_unit_cell(c.cell, all_positions_[l]);
+                    inside = c.cell->reference_cell().contains_point(unit, 1e-10);
+                  }
+                catch (const typename Mapping<dim>::ExcTransformationFailed &)
+                  {}
+                // A point not inside is marked with an invalid unit coordinate.
+                c.unit_points[k] = inside ? unit : Point<dim>::unit_vector(0) * (-1.0);
+                if (inside)
+                  holders[l] += 1;
+              }
+          }
+        Utilities::MPI::sum(holders, comm_, holders);
+        correction_a_.assign(n, 0.0);
+        correction_b_.assign(n, Tensor<1, dim>());
+        for (unsigned int l = 0; l < n; ++l)
+          {
+            AssertThrow(holders[l] > 0, ExcSceneError(outside_message(l)));
+            correction_a_[l] = 1.0 / holders[l]; // a point on a face is shared by its cells
+          }
+        return;
+      }
+
+    // Moments of the kernel over the fluid quadrature points: 1, y, y y^T (y in units of h).
+    const unsigned int  width = 1 + dim + dim * dim;
+    std::vector<double> moments(n * width, 0.0);
+    const QGauss<dim>   quadrature(fluid_dofs_.get_fe().base_element(0).degree + 2);
+    FEValues<dim>       fe_values(fluid_mapping_, fluid_dofs_.get_fe(), quadrature,
+                                  update_quadrature_points | update_JxW_values);
+    for (const auto &c : candidates_)
+      {
+        fe_values.reinit(c.cell);
+        for (const unsigned int l : c.points)
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const Tensor<1, dim> y = fe_values.quadrature_point(q) - all_positions_[l];
+              const double         k = delta<dim>(parameters_.kernel, y, spacing_) * fe_values.JxW(q);
+              if (k == 0)
+                continue;
+              const Tensor<1, dim> s = y / spacing_;
+              double              *m = &moments[l * width];
+              m[0] += k;
+              for (unsigned int i = 0; i < dim; ++i)
+                {
+                  m[1 + i] += k * s[i];
+                  for (unsigned int j = 0; j < dim; ++j)
+                    m[1 + dim + i * dim + j] += k * s[i] * s[j];
+                }
+            }
+      }
+    Utilities::MPI::sum(moments, comm_, moments);
+    correction_a_.assign(n, 0.0);
+    correction_b_.assign(n, Tensor<1, dim>());
+    FullMatrix<double> A(dim + 1, dim + 1), A_inverse(dim + 1, dim + 1);
+    for (unsigned int l = 0; l < n; ++l)
+      {
+        const double *m = &moments[l * width];
+        AssertThrow(m[0] > 0, ExcSceneError(outside_message(l)));
+        // Solve [M0 M1^T; M1 M2] (a, b) = (1, 0).
+        A(0, 0) = m[0];
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            A(0, 1 + i) = A(1 + i, 0) = m[1 + i];
+            for (unsigned int j = 0; j < dim; ++j)
+              A(1 + i, 1 + j) = m[1 + dim + i * dim + j];
+          }
+        const double scale = std::pow(m[0], dim + 1);
+        if (std::abs(A.determinant()) > 1e-10 * scale)
+          {
+            A_inverse.invert(A);
+            correction_a_[l] = A_inverse(0, 0);
+            for (unsigned int i = 0; i < dim; ++i)
+              correction_b_[l][i] = A_inverse(1 + i, 0);
+          }
+        else
+          correction_a_[l] = 1.0 / m[0]; // too few fluid points for the linear correction
+      }
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::spread_point_values(const std::vector<Tensor<1, dim>> &F,
+                                                  TrilinosWrappers::MPI::Vector     &rhs) const
+  {
+    AssertDimension(F.size(), points_.n_points());
+    std::vector<Tensor<1, dim>> weighted(F.size());
+    for (unsigned int k = 0; k < F.size(); ++k)
+      weighted[k] = F[k] * points_.weights()[k];
+    std::vector<Tensor<1, dim>> all_F;
+    for (const auto &part : Utilities::MPI::all_gather(comm_, weighted))
+      all_F.insert(all_F.end(), part.begin(), part.end());
+
+    const auto                          &fe = fluid_dofs_.get_fe();
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell()), velocity_dofs;
+    std::vector<unsigned int>            velocity_shapes;
+    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+      if (fe.system_to_component_index(i).first < dim)
+        velocity_shapes.push_back(i);
+    Vector<double>                   cell_rhs(velocity_shapes.size());
+    const FEValuesExtractors::Vector velocity(0);
+
+    auto add_cell = [&](const typename DoFHandler<dim>::active_cell_iterator &cell) {
+      cell->get_dof_indices(dofs);
+      velocity_dofs.resize(velocity_shapes.size());
+      for (unsigned int k = 0; k < velocity_shapes.size(); ++k)
+        velocity_dofs[k] = dofs[velocity_shapes[k]];
+      hanging_node_constraints_.distribute_local_to_global(cell_rhs, velocity_dofs, rhs);
+    };
+
+    if (parameters_.kernel == Kernel::variational)
+      for (const auto &c : candidates_)
+        {
+          std::vector<Point<dim>>   inside;
+          std::vector<unsigned int> held;
+          for (unsigned int k = 0; k < c.points.size(); ++k)
+            if (c.unit_points[k][0] >= -0.5)
+              {
+                inside.push_back(c.unit_points[k]);
+                held.push_back(c.points[k]);
+              }
+          if (inside.empty())
+            continue;
+          FEValues<dim> values(fluid_mapping_, fe, Quadrature<dim>(inside), update_values);
+          values.reinit(c.cell);
+          cell_rhs = 0;
+          for (unsigned int p = 0; p < held.size(); ++p)
+            for (unsigned int k = 0; k < velocity_shapes.size(); ++k)
+              cell_rhs(k) += correction_a_[held[p]] * (values[velocity].value(velocity_shapes[k], p) * all_F[held[p]]);
+          add_cell(c.cell);
+        }
+    else
+      {
+        const QGauss<dim> quadrature(fe.base_element(0).degree + 2);
+        FEValues<dim>     values(fluid_mapping_, fe, quadrature, update_values | update_quadrature_points | update_JxW_values);
+        std::vector<Tensor<1, dim>> g(quadrature.size());
+        for (const auto &c : candidates_)
+          {
+            values.reinit(c.cell);
+            std::fill(g.begin(), g.end(), Tensor<1, dim>());
+            bool touched = false;
+            for (const unsigned int l : c.points)
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  const double K = kernel_weight(l, values.quadrature_point(q), values.JxW(q));
+                  if (K != 0)
+                    {
+                      g[q] += K * all_F[l];
+                      touched = true;
+                    }
+                }
+            if (!touched)
+              continue;
+            cell_rhs = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int k = 0; k < velocity_shapes.size(); ++k)
+                cell_rhs(k) += values[velocity].value(velocity_shapes[k], q) * g[q];
+            add_cell(c.cell);
+          }
+      }
+    rhs.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  std::vector<Tensor<1, dim>>
+  ImmersedCoupling<dim>::interpolate_point_values(const TrilinosWrappers::MPI::BlockVector &solution) const
+  {
+    const auto                      &fe = fluid_dofs_.get_fe();
+    const FEValuesExtractors::Vector velocity(0);
+    std::vector<double>              sums(all_positions_.size() * dim, 0.0);
+    std::vector<Tensor<1, dim>>      u;
+    if (parameters_.kernel == Kernel::variational)
+      for (const auto &c : candidates_)
+        {
+          std::vector<Point<dim>>   inside;
+          std::vector<unsigned int> held;
+          for (unsigned int k = 0; k < c.points.size(); ++k)
+            if (c.unit_points[k][0] >= -0.5)
+              {
+                inside.push_back(c.unit_points[k]);
+                held.push_back(c.points[k]);
+              }
+          if (inside.empty())
+            continue;
+          FEValues<dim> values(fluid_mapping_, fe, Quadrature<dim>(inside), update_values);
+          values.reinit(c.cell);
+          u.resize(inside.size());
+          values[velocity].get_function_values(solution, u);
+          for (unsigned int p = 0; p < held.size(); ++p)
+            for (unsigned int d = 0; d < dim; ++d)
+              sums[held[p] * dim + d] += correction_a_[held[p]] * u[p][d];
+        }
+    else
+      {
+        const QGauss<dim> quadrature(fe.base_element(0).degree + 2);
+        FEValues<dim>     values(fluid_mapping_, fe, quadrature, update_values | update_quadrature_points | update_JxW_values);
+        u.resize(quadrature.size());
+        for (const auto &c : candidates_)
+          {
+            values.reinit(c.cell);
+            values[velocity].get_function_values(solution, u);
+            for (const unsigned int l : c.points)
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  const double K = kernel_weight(l, values.quadrature_point(q), values.JxW(q));
+                  for (unsigned int d = 0; d < dim && K != 0; ++d)
+                    sums[l * dim + d] += K * u[q][d];
+                }
+          }
+      }
+    Utilities::MPI::sum(sums, comm_, sums);
+    std::vector<Tensor<1, dim>> result(points_.n_points());
+    for (unsigned int k = 0; k < result.size(); ++k)
+      for (unsigned int d = 0; d < dim; ++d)
+        result[k][d] = sums[(first_local_ + k) * dim + d];
+    return result;
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::spread(const TrilinosWrappers::MPI::Vector &F, TrilinosWrappers::MPI::Vector &rhs) const
+  {
+    spread_point_values(points_.evaluate(F), rhs);
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::interpolate(const TrilinosWrappers::MPI::BlockVector &solution,
+                                          TrilinosWrappers::MPI::Vector             &b) const
+  {
+    points_.assemble(interpolate_point_values(solution), b);
+  }
+
+  template class ImmersedCoupling<2>;
+  template class ImmersedCoupling<3>;
+} // namespace valsalva::coupling
