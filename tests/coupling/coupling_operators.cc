@@ -1,0 +1,217 @@
+// Properties the discrete coupling operators must have, for every kernel (variational, IB_3,
+// IB_4, IB_6), on a fluid mesh with hanging nodes (Q2/Q1 Taylor-Hood, 1 and 2 ranks) and a
+// deformed Q2 ring:
+//  1. adjointness: <spread(F), u> = sum_l w_l F_l . interpolate(u)(X_l) for random F and u, to
+//     1e-12 relative (the same weights are used both ways), and at FE level
+//     <spread(F_h), u> = F_h . b with b the projection right-hand side of interpolate(u);
+//  2. total force: the spread force integrates to sum_l w_l F_l (1e-12 relative);
+//  3. reproduction: a constant and a linear fluid velocity (exact in Q2) are interpolated
+//     exactly at the points (1e-11 relative): the moment-corrected kernels and the fluid's own
+//     shape functions both reproduce linear fields;
+//  4. the adaptive Lagrangian rule: a Q1 square of side a, stretched by 3 along x, gets
+//     n = ceil(2 * 3a / dx) Gauss points per direction (IBAMR's rule with density 2);
+//  5. the search is redone only after a point moved more than the margin.
+// All expected values follow from the definitions; nothing is recorded from the code.
+#include <valsalva/coupling/immersed_coupling.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include "../tests.h"
+
+#include <random>
+
+using namespace dealii;
+using namespace valsalva;
+using namespace valsalva::coupling;
+using valsalva::testing::out;
+
+namespace
+{
+  constexpr int dim = 2;
+
+  struct Fluid
+  {
+    parallel::distributed::Triangulation<dim> tria{MPI_COMM_WORLD};
+    FESystem<dim>                             fe{FE_Q<dim>(2), dim, FE_Q<dim>(1), 1};
+    MappingQ<dim>                             mapping{1};
+    DoFHandler<dim>                           dofs{tria};
+    AffineConstraints<double>                 hanging;
+    std::vector<IndexSet>                     owned, relevant;
+
+    Fluid()
+    {
+      GridGenerator::hyper_cube(tria, 0, 1);
+      tria.refine_global(4);
+      for (const auto &cell : tria.active_cell_iterators()) // a finer patch: hanging nodes under the ring
+        if (cell->is_locally_owned() && cell->center()[0] < 0.5)
+          cell->set_refine_flag();
+      tria.execute_coarsening_and_refinement();
+      dofs.distribute_dofs(fe);
+      std::vector<unsigned int> blocks(dim + 1, 0);
+      blocks[dim] = 1;
+      DoFRenumbering::component_wise(dofs, blocks);
+      const auto per_block = DoFTools::count_dofs_per_fe_block(dofs, blocks);
+      owned.push_back(dofs.locally_owned_dofs().get_view(0, per_block[0]));
+      owned.push_back(dofs.locally_owned_dofs().get_view(per_block[0], dofs.n_dofs()));
+      const IndexSet all_relevant = DoFTools::extract_locally_relevant_dofs(dofs);
+      relevant.push_back(all_relevant.get_view(0, per_block[0]));
+      relevant.push_back(all_relevant.get_view(per_block[0], dofs.n_dofs()));
+      hanging.reinit(all_relevant);
+      DoFTools::make_hanging_node_constraints(dofs, hanging);
+      hanging.close();
+    }
+
+    TrilinosWrappers::MPI::BlockVector velocity(const std::string &expression) const
+    {
+      FunctionParser<dim> f(dim + 1);
+      f.initialize("x,y", expression + "; 0", {});
+      TrilinosWrappers::MPI::BlockVector owned_vector(owned, MPI_COMM_WORLD), ghosted(owned, relevant, MPI_COMM_WORLD);
+      VectorTools::interpolate(mapping, dofs, f, owned_vector);
+      hanging.distribute(owned_vector);
+      ghosted = owned_vector;
+      return ghosted;
+    }
+  };
+
+  TrilinosWrappers::MPI::Vector part_field(const structure::Part<dim> &part, const std::string &expression)
+  {
+    FunctionParser<dim> f(dim);
+    f.initialize("x,y", expression, {});
+    auto owned = part.make_vector();
+    VectorTools::interpolate(part.mapping(), part.dof_handler(), f, owned);
+    TrilinosWrappers::MPI::Vector ghosted(part.locally_owned_dofs(), part.locally_relevant_dofs(), part.comm());
+    ghosted = owned;
+    return ghosted;
+  }
+
+  /// The velocity block without ghosts (for dot products with owned vectors).
+  TrilinosWrappers::MPI::Vector owned_velocity(const Fluid &fluid, const TrilinosWrappers::MPI::BlockVector &u)
+  {
+    TrilinosWrappers::MPI::Vector v(fluid.owned[0], MPI_COMM_WORLD);
+    v = u.block(0);
+    return v;
+  }
+
+  double sum_over_ranks(const double x) { return Utilities::MPI::sum(x, MPI_COMM_WORLD); }
+
+  std::string yes(const bool b) { return b ? "yes" : "no"; }
+
+  void check_kernel(const Fluid &fluid, structure::Part<dim> &part, const Kernel kernel)
+  {
+    CouplingParameters parameters;
+    parameters.kernel = kernel;
+    ImmersedCoupling<dim> coupling(parameters, part, fluid.dofs, fluid.mapping, fluid.hanging);
+    const auto d = part_field(part, "0.05*sin(6*y); 0.04*cos(5*x)");
+    coupling.move_points(d);
+    const unsigned int n = coupling.points().n_points();
+
+    // Random point forces (different on each rank) and a random smooth fluid velocity.
+    std::mt19937                           random(17 + Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    std::vector<Tensor<1, dim>>            F(n);
+    for (auto &f : F)
+      for (unsigned int c = 0; c < dim; ++c)
+        f[c] = uniform(random);
+    const auto u = fluid.velocity("sin(7*x+1)*cos(3*y) + x*y; exp(x)*sin(5*y) - y*y");
+
+    TrilinosWrappers::MPI::Vector rhs(fluid.owned[0], MPI_COMM_WORLD);
+    coupling.spread_point_values(F, rhs);
+    const auto   U           = coupling.interpolate_point_values(u);
+    const double eulerian    = rhs * owned_velocity(fluid, u);
+    double       lagrangian  = 0, scale = 0;
+    Tensor<1, dim> total_lagrangian;
+    for (unsigned int l = 0; l < n; ++l)
+      {
+        const double w = coupling.points().weights()[l];
+        lagrangian += w * F[l] * U[l];
+        scale += w * F[l].norm() * U[l].norm();
+        total_lagrangian += w * F[l];
+      }
+    lagrangian = sum_over_ranks(lagrangian);
+    scale      = sum_over_ranks(scale);
+
+    // FE level: F_h a smooth field of the part.
+    const auto                    F_h = part_field(part, "cos(3*x)*y; x - 2*y*y");
+    TrilinosWrappers::MPI::Vector rhs_h(fluid.owned[0], MPI_COMM_WORLD), b(part.locally_owned_dofs(), MPI_COMM_WORLD);
+    coupling.spread(F_h, rhs_h);
+    coupling.interpolate(u, b);
+    TrilinosWrappers::MPI::Vector F_owned = part.make_vector();
+    F_owned                               = F_h;
+    const double fe_eulerian = rhs_h * owned_velocity(fluid, u), fe_lagrangian = F_owned * b;
+
+    // Total force: rhs . (constant unit velocity), per component.
+    double force_defect = 0, force_scale = 0;
+    for (unsigned int c = 0; c < dim; ++c)
+      {
+        const auto   e     = fluid.velocity(c == 0 ? "1; 0" : "0; 1");
+        const double total = sum_over_ranks(total_lagrangian[c]);
+        force_defect       = std::max(force_defect, std::abs(rhs * owned_velocity(fluid, e) - total));
+        force_scale        = std::max(force_scale, std::abs(total));
+      }
+
+    // Reproduction of constant and linear velocities.
+    auto reproduction_error = [&](const std::string &expression, auto exact) {
+      const auto values = coupling.interpolate_point_values(fluid.velocity(expression));
+      double     error  = 0;
+      for (unsigned int l = 0; l < n; ++l)
+        error = std::max(error, (values[l] - exact(coupling.points().positions()[l])).norm());
+      return Utilities::MPI::max(error, MPI_COMM_WORLD);
+    };
+    const double constant_error =
+      reproduction_error("0.3; -1.2", [](const Point<dim> &) { return Tensor<1, dim>({0.3, -1.2}); });
+    const double linear_error = reproduction_error("1 + 2*x - y; 3*y + 0.5*x", [](const Point<dim> &p) {
+      return Tensor<1, dim>({1 + 2 * p[0] - p[1], 3 * p[1] + 0.5 * p[0]});
+    });
+
+    out() << kernel_name(kernel) << " (" << coupling.n_global_points() << " points, h = " << coupling.spacing() << "):\n"
+          << "  adjoint at the points, relative defect < 1e-12: " << yes(std::abs(eulerian - lagrangian) < 1e-12 * scale) << "\n"
+          << "  adjoint at FE level, relative defect < 1e-12: "
+          << yes(std::abs(fe_eulerian - fe_lagrangian) < 1e-12 * std::abs(fe_lagrangian)) << "\n"
+          << "  total force kept, relative defect < 1e-12: " << yes(force_defect < 1e-12 * force_scale) << "\n"
+          << "  constant velocity reproduced (< 1e-11): " << yes(constant_error < 1e-11) << "\n"
+          << "  linear velocity reproduced (< 1e-11): " << yes(linear_error < 1e-11) << "\n";
+    std::cerr << kernel_name(kernel) << " defects: adjoint " << std::abs(eulerian - lagrangian) / scale << " fe "
+              << std::abs(fe_eulerian - fe_lagrangian) / std::abs(fe_lagrangian) << " force " << force_defect / force_scale
+              << " constant " << constant_error << " linear " << linear_error << std::endl;
+
+    // The search is kept for small moves and redone after a move beyond the margin.
+    const unsigned int searches = coupling.n_searches();
+    coupling.move_points(part_field(part, "0.05*sin(6*y) + 0.1*" + std::to_string(coupling.spacing()) + "; 0.04*cos(5*x)"));
+    const bool kept = coupling.n_searches() == searches;
+    coupling.move_points(part_field(part, "0.05*sin(6*y) + " + std::to_string(coupling.spacing()) + "; 0.04*cos(5*x)"));
+    out() << "  search kept after a move of 0.1 h: " << yes(kept)
+          << ", redone after a move of 1 h: " << yes(coupling.n_searches() == searches + 1) << "\n";
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  Fluid                            fluid;
+  structure::Part<dim> ring("ring", structure::PartDiscretisation::generated("Q2", "hyper_shell", "0.5, 0.5 : 0.2 : 0.3 : 8 : true", 1),
+                            MPI_COMM_WORLD);
+  for (const auto kernel : {Kernel::variational, Kernel::ib3, Kernel::ib4, Kernel::ib6})
+    check_kernel(fluid, ring, kernel);
+
+  // The adaptive rule on a Q1 square of side a = 0.1, stretched by 3 along x.
+  structure::Part<dim> square("square", structure::PartDiscretisation::generated("Q1", "hyper_cube", "0.4 : 0.5 : false"),
+                              MPI_COMM_WORLD);
+  LagrangianPoints<dim> points(square, 2.0, 0);
+  const double          dx = 1.0 / 64;
+  points.update(part_field(square, "2*(x-0.4); 0"), dx);
+  const auto         range    = points.rule_range();
+  const unsigned int expected = static_cast<unsigned int>(std::ceil(2 * 0.3 / dx));
+  out() << "stretched square: " << range.second << " points per direction, expected ceil(2 * 0.3 / dx) = " << expected
+        << ": " << yes(range.first == expected && range.second == expected) << "\n";
+  const bool changed_again = points.update(part_field(square, "2*(x-0.4); 0"), dx);
+  const bool changed_back  = points.update(part_field(square, "0; 0"), dx);
+  out() << "the rule changes only when the stretch does: " << yes(!changed_again && changed_back) << "\n";
+}
