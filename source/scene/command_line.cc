@@ -59,7 +59,10 @@ namespace valsalva
               << (p.steady ? std::string("steady solve") :
                              std::to_string(p.start_time) + " s to " + std::to_string(p.end_time) + " s, dt " +
                                std::to_string(p.time_step) + " s")
-              << "\n  output: " << p.output_directory << "/" << std::endl;
+              << "\n";
+          for (const auto &line : r.coupled_parts)
+            log << "  " << line << "\n";
+          log << "  output: " << p.output_directory << "/" << std::endl;
           return 0;
         }
       simulation.run();

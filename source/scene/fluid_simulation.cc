@@ -89,6 +89,8 @@ namespace valsalva
     solver_ = std::make_unique<fluid::NavierStokes<dim>>(fluid_parameters_, boundary_conditions_, triangulation_);
     solver_->setup_dofs();
     measurements_ = std::make_unique<FluidMeasurements<dim>>(diagnostics_parameters_, fluid_parameters_.density);
+    if (scene_parameters_.has("coupling"))
+      immersed_ = std::make_unique<ImmersedStructures<dim>>(scene_, *solver_, timer_, log);
   }
 
   template <int dim>
@@ -152,6 +154,8 @@ namespace valsalva
     r.n_velocity_dofs = solver_->n_velocity_dofs();
     r.n_pressure_dofs = solver_->n_pressure_dofs();
     r.n_ranks         = Utilities::MPI::n_mpi_processes(comm_);
+    if (immersed_)
+      r.coupled_parts = immersed_->report();
     return r;
   }
 
@@ -171,8 +175,25 @@ namespace valsalva
   }
 
   template <int dim>
+  void FluidSimulation<dim>::refine_initial_band()
+  {
+    if (!immersed_ || immersed_->parameters().band_level == 0)
+      return;
+    for (unsigned int k = 0; k < immersed_->parameters().band_level; ++k)
+      {
+        if (!immersed_->mark_band(triangulation_, false))
+          break;
+        solver_->execute_refinement();
+        immersed_->fluid_mesh_changed();
+        immersed_->start(); // the points again, for the next level's band
+      }
+  }
+
+  template <int dim>
   void FluidSimulation<dim>::write_fields(const unsigned int step)
   {
+    if (immersed_)
+      immersed_->write_fields(step, solver_->time());
     TimerOutput::Scope t(timer_, "output");
     DataOut<dim>       data_out;
     data_out.attach_dof_handler(solver_->dof_handler());
@@ -253,6 +274,8 @@ namespace valsalva
       }
     if (circulation_)
       summary.set("circulation", circulation_->summary());
+    if (immersed_)
+      summary.set("coupled_parts", immersed_->summary());
     summary.write(scene_parameters_.output_directory + "/summary.json", comm_);
   }
 
@@ -274,6 +297,9 @@ namespace valsalva
     if (circulation_)
       for (const auto &c : circulation_->column_names())
         columns.push_back(c);
+    if (immersed_)
+      for (const auto &c : immersed_->column_names())
+        columns.push_back(c);
     io::TimeSeriesWriter series(directory + "/timeseries.csv", columns, comm_);
 
     try
@@ -282,6 +308,11 @@ namespace valsalva
           TimerOutput::Scope t(timer_, "setup");
           solver_->set_initial_condition(scene_parameters_.start_time);
           refine_initial_regions();
+          if (immersed_)
+            {
+              immersed_->start();
+              refine_initial_band();
+            }
           solver_->set_initial_condition(scene_parameters_.start_time);
         }
         log_ << "Fluid: " << triangulation_.n_global_active_cells() << " cells, "
@@ -317,6 +348,11 @@ namespace valsalva
           if (circulation_)
             {
               const auto values = circulation_->column_values();
+              row.insert(row.end(), values.begin(), values.end());
+            }
+          if (immersed_)
+            {
+              const auto values = immersed_->column_values();
               row.insert(row.end(), values.begin(), values.end());
             }
           series.write_row(row);
@@ -369,8 +405,20 @@ namespace valsalva
                 {
                   TimerOutput::Scope t(timer_, "fluid solve");
                   impose_circulation_pressures(scene_parameters_.start_time + step * dt, dt);
+                }
+                // The explicit IBFE step: forces at the half step before, positions after the fluid.
+                std::unique_ptr<fluid::BlockVector> old_solution;
+                if (immersed_)
+                  {
+                    old_solution = std::make_unique<fluid::BlockVector>(solver_->solution());
+                    immersed_->before_fluid_step(dt);
+                  }
+                {
+                  TimerOutput::Scope t(timer_, "fluid solve");
                   info = solver_->advance(scene_parameters_.start_time + step * dt);
                 }
+                if (immersed_)
+                  immersed_->after_fluid_step(*old_solution, dt, step);
                 if (circulation_)
                   {
                     TimerOutput::Scope t(timer_, "circulation");
@@ -384,11 +432,21 @@ namespace valsalva
                 if (last || (scene_parameters_.field_output_interval > 0 &&
                              step % scene_parameters_.field_output_interval == 0))
                   write_fields(step);
-                if (refinement_parameters_.enabled && !last && step % refinement_parameters_.interval == 0)
+                const bool refine_fluid = refinement_parameters_.enabled && step % refinement_parameters_.interval == 0;
+                const bool refine_band  = immersed_ && immersed_->parameters().band_level > 0 &&
+                                         step % immersed_->parameters().band_interval == 0;
+                if (!last && (refine_fluid || refine_band))
                   {
                     TimerOutput::Scope t(timer_, "refinement");
-                    if (fluid::mark_cells(*solver_, refinement_parameters_, triangulation_))
-                      solver_->execute_refinement();
+                    bool flagged = refine_fluid && fluid::mark_cells(*solver_, refinement_parameters_, triangulation_);
+                    if (refine_band)
+                      flagged = immersed_->mark_band(triangulation_, !refinement_parameters_.enabled) || flagged;
+                    if (flagged)
+                      {
+                        solver_->execute_refinement();
+                        if (immersed_)
+                          immersed_->fluid_mesh_changed();
+                      }
                   }
                 if (step % scene_parameters_.progress_interval == 0 || last)
                   {

@@ -6,6 +6,7 @@
 #include <valsalva/base/mesh.h>
 #include <valsalva/fluid/navier_stokes.h>
 #include <valsalva/scene/fluid_diagnostics.h>
+#include <valsalva/scene/immersed_structures.h>
 #include <valsalva/scene/scene.h>
 
 #include <fstream>
@@ -26,7 +27,7 @@ namespace valsalva
 
   const std::vector<std::string> &available_effects()
   {
-    static const std::vector<std::string> effects = {"fluid", "structure", "circulation"};
+    static const std::vector<std::string> effects = {"fluid", "structure", "coupling", "circulation"};
     return effects;
   }
 
@@ -86,10 +87,14 @@ namespace valsalva
                                   effects_text,
                                   "the effect '" + e + "' is not available in this version; available: " +
                                     join(available_effects(), ", ")));
-    AssertThrow(!(has("fluid") && has("structure")),
+    AssertThrow(!(has("fluid") && has("structure")) || has("coupling"),
                 ExcInvalidEntry("Scene/Effects", effects_text,
-                                "fluid and structure together need the coupling effect, which this version does "
-                                "not have yet; run the structure alone (quasi-static) or the fluid alone"));
+                                "fluid and structure together need the coupling effect (add coupling), or run the "
+                                "structure alone (quasi-static) or the fluid alone"));
+    AssertThrow(!has("coupling") || (has("fluid") && has("structure")),
+                ExcInvalidEntry("Scene/Effects", effects_text,
+                                "the coupling effect immerses the structure's parts in the fluid: it needs both "
+                                "fluid and structure"));
     AssertThrow(!has("circulation") || has("fluid"),
                 ExcInvalidEntry("Scene/Effects", effects_text, "circulation models are boundary conditions of the fluid: add fluid"));
     AssertThrow(!output_directory.empty(),
@@ -101,6 +106,9 @@ namespace valsalva
     start_time = prm.get_double("Start time");
     end_time   = prm.get_double("End time");
     prm.leave_subsection();
+    AssertThrow(!(steady && has("coupling")),
+                ExcInvalidEntry("Time stepping/Mode", "steady",
+                                "the coupling effect steps the parts in time with the fluid: use Mode = unsteady"));
     if (!steady)
       {
         check_positive("Time stepping/Time step", time_step);
@@ -131,6 +139,10 @@ namespace valsalva
     DiagnosticsParameters<2>::declare_parameters(prm);
     circulation::CirculationParameters::declare_parameters(prm, keys.circulation_ids);
     structure::StructureParameters::declare_parameters(prm, keys.structure);
+    std::vector<std::string> part_names;
+    for (const auto &[name, part] : keys.structure)
+      part_names.push_back(name);
+    CouplingSceneParameters::declare_parameters(prm, part_names);
   }
 
   namespace

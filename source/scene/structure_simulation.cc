@@ -1,6 +1,7 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
 #include <valsalva/base/units.h>
+#include <valsalva/scene/part_output.h>
 #include <valsalva/scene/structure_simulation.h>
 
 #include <deal.II/base/timer.h>
@@ -109,67 +110,6 @@ namespace valsalva
     s.max_von_mises_kPa    = Utilities::MPI::max(s.max_von_mises_kPa, comm_);
     s.max_displacement     = Utilities::MPI::max(s.max_displacement, comm_);
     return s;
-  }
-
-  template <int dim>
-  void StructureSimulation<dim>::write_fields(const BuiltPart &p, const structure::CellQuantities &cells,
-                                              const std::string &directory, const unsigned int step,
-                                              const double load_factor, io::PvdRecord &record) const
-  {
-    const auto &part = *p.part;
-    DataOut<dim> data_out;
-    std::vector<std::string> names(dim, "displacement");
-    std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_parts(
-      dim, DataComponentInterpretation::component_is_part_of_vector);
-    data_out.add_data_vector(part.dof_handler(), part.displacement(), names, vector_parts);
-
-    // Cell data: scalars as cell vectors, the fibre frame as a piecewise-constant vector field.
-    Vector<float> material(part.triangulation().n_active_cells()), subdomain(material.size());
-    std::unique_ptr<FiniteElement<dim>> dg0;
-    if (part.discretisation().simplex())
-      dg0 = std::make_unique<FE_SimplexDGP<dim>>(0);
-    else
-      dg0 = std::make_unique<FE_DGQ<dim>>(0);
-    const FESystem<dim> frame_fe(*dg0, 9);
-    DoFHandler<dim>     frame_dofs(part.triangulation());
-    frame_dofs.distribute_dofs(frame_fe);
-    Vector<double> frame_values(frame_dofs.n_dofs());
-    std::vector<types::global_dof_index> indices(frame_fe.n_dofs_per_cell());
-    for (const auto &cell : frame_dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          const unsigned int i = cell->active_cell_index();
-          material(i)          = cell->material_id();
-          subdomain(i)         = cell->subdomain_id();
-          if (!p.fibres->defined())
-            continue;
-          const auto frame = p.fibres->cell_average(i);
-          cell->get_dof_indices(indices);
-          for (unsigned int c = 0; c < 3; ++c)
-            {
-              frame_values[indices[c]]     = frame.v1[c];
-              frame_values[indices[3 + c]] = frame.v2[c];
-              frame_values[indices[6 + c]] = frame.v3[c];
-            }
-        }
-    data_out.add_data_vector(cells.jacobian, "J", DataOut<dim>::type_cell_data);
-    data_out.add_data_vector(cells.von_mises_kPa, "von_Mises_kPa", DataOut<dim>::type_cell_data);
-    data_out.add_data_vector(material, "material_id", DataOut<dim>::type_cell_data);
-    data_out.add_data_vector(subdomain, "subdomain", DataOut<dim>::type_cell_data);
-    if (p.fibres->defined())
-      {
-        data_out.add_data_vector(cells.fibre_stretch, "fibre_stretch", DataOut<dim>::type_cell_data);
-        std::vector<std::string> frame_names;
-        for (const char *v : {"fibre_v1", "fibre_v2", "fibre_v3"})
-          frame_names.insert(frame_names.end(), 3, v);
-        std::vector<DataComponentInterpretation::DataComponentInterpretation> frame_parts(
-          9, DataComponentInterpretation::component_is_part_of_vector);
-        data_out.add_data_vector(frame_dofs, frame_values, frame_names, frame_parts);
-      }
-    // Hexahedra of degree 2 are subdivided to show the quadratic field; simplices at their vertices.
-    data_out.build_patches(part.mapping(), part.discretisation().simplex() ? 1 : part.discretisation().degree());
-    const std::string piece = data_out.write_vtu_with_pvtu_record(directory + "/", part.name(), step, comm_, 4);
-    record.add(load_factor, piece); // ParaView's time axis is the load factor
   }
 
   template <int dim>
@@ -288,11 +228,12 @@ namespace valsalva
                 io::PvdRecord                       record(directory + "/" + p.part->name() + ".pvd", comm_);
                 log_ << "Run " << r + 1 << "/" << n_runs << " (" << run_names_.back() << "), part "
                      << p.part->name() << ": " << materials.begin()->second.description << std::endl;
-                write_fields(p, forces.cell_quantities(p.part->displacement()), directory, 0, 0.0, record);
+                write_part_fields(*p.part, *p.fibres, forces.cell_quantities(p.part->displacement()), directory, 0, 0.0, false, record);
                 solver.solve([&](const structure::LoadStepRecord &step) {
                   const auto cells = forces.cell_quantities(p.part->displacement());
                   results_[r][k].push_back(summarise(p, cells, step));
-                  write_fields(p, cells, directory, step.step, step.load_factor, record);
+                  // ParaView's time axis is the load factor.
+                  write_part_fields(*p.part, *p.fibres, cells, directory, step.step, step.load_factor, false, record);
                   wall_time_ = timer.wall_time();
                   write_summary("running", "");
                   // Progress by load factor: load steps vary in number (cut-backs, growing increments).

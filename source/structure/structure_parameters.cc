@@ -50,6 +50,10 @@ namespace valsalva::structure
       {
         prm.enter_subsection("Part " + name);
         PartDiscretisation::declare_parameters(prm);
+        prm.declare_entry("Initial displacement", "", Patterns::Anything(),
+                          "Coupled scenes: the displacement d = chi - X at the start (cm), one expression in x, y "
+                          "(and z) per component separated by ';'; empty: the part starts in its reference "
+                          "configuration. A prestretched or perturbed part relaxes from here.");
         prm.declare_entry("Material ids", "0", Patterns::Anything(),
                           "Material ids of the part's mesh; each needs a subsection Material N.");
         for (const auto id : part.material_ids)
@@ -105,6 +109,7 @@ namespace valsalva::structure
         part.name = name;
         prm.enter_subsection("Part " + name);
         part.discretisation.parse_parameters(prm, path);
+        part.initial_displacement = prm.get("Initial displacement");
         for (const auto id : parse_material_ids(path + "/Material ids", prm.get("Material ids")))
           {
             prm.enter_subsection("Material " + std::to_string(id));

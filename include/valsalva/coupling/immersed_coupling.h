@@ -77,6 +77,8 @@ namespace valsalva::coupling
     interpolate_point_values(const dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
 
     const LagrangianPoints<dim> &points() const { return points_; }
+    /// Every rank's points, as gathered by the last move_points().
+    const std::vector<dealii::Point<dim>> &all_positions() const { return all_positions_; }
     /// The Eulerian spacing dx (and kernel width h).
     double       spacing() const { return spacing_; }
     unsigned int n_searches() const { return n_searches_; }

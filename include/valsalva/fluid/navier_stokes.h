@@ -105,6 +105,11 @@ namespace valsalva::fluid
     dealii::Tensor<1, dim> boundary_force(const dealii::types::boundary_id id) const;
 
     const dealii::DoFHandler<dim> &dof_handler() const { return dof_handler_; }
+    /// Hanging-node constraints only: an external force is condensed with these.
+    const dealii::AffineConstraints<double> &hanging_node_constraints() const { return hanging_node_constraints_; }
+    /// The locally owned velocity and pressure DoFs (block layout of solution()).
+    const std::vector<dealii::IndexSet> &owned_partitioning() const { return owned_partitioning_; }
+    const std::vector<dealii::IndexSet> &relevant_partitioning() const { return relevant_partitioning_; }
     const dealii::FESystem<dim>   &fe() const { return fe_; }
     const dealii::Mapping<dim>    &mapping() const { return *mapping_; }
     /// The current solution (u, p), with ghost entries.

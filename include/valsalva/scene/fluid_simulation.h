@@ -11,6 +11,7 @@
 #include <valsalva/fluid/navier_stokes.h>
 #include <valsalva/io/output_files.h>
 #include <valsalva/scene/fluid_diagnostics.h>
+#include <valsalva/scene/immersed_structures.h>
 #include <valsalva/scene/scene.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -28,6 +29,7 @@ namespace valsalva
     dealii::types::global_cell_index   n_cells = 0;
     dealii::types::global_dof_index    n_velocity_dofs = 0, n_pressure_dofs = 0;
     unsigned int                       n_ranks = 1;
+    std::vector<std::string>           coupled_parts; ///< one line per immersed part
   };
 
   template <int dim>
@@ -43,6 +45,8 @@ namespace valsalva
 
   private:
     void        refine_initial_regions();
+    /// Refines the fluid mesh in the band around the parts (coupling), level by level.
+    void        refine_initial_band();
     /// The circulation models, if the scene has the effect (checked against the fluid's ids).
     void        build_circulation();
     /// Sets the pressure laws of the circulation boundaries for the step to @p t_new.
@@ -64,6 +68,7 @@ namespace valsalva
     std::unique_ptr<fluid::NavierStokes<dim>>    solver_;
     std::unique_ptr<FluidMeasurements<dim>>      measurements_;
     std::unique_ptr<circulation::Circulation>    circulation_; ///< only with the circulation effect
+    std::unique_ptr<ImmersedStructures<dim>>     immersed_;    ///< only with the coupling effect
     mutable dealii::TimerOutput                  timer_;
 
     // Results gathered for the summary.

@@ -53,8 +53,6 @@ namespace valsalva
 
     StepSummary summarise(const BuiltPart &part, const structure::CellQuantities &cells,
                           const structure::LoadStepRecord &record) const;
-    void write_fields(const BuiltPart &part, const structure::CellQuantities &cells, const std::string &directory,
-                      const unsigned int step, const double load_factor, io::PvdRecord &record) const;
     void write_summary(const std::string &status, const std::string &error) const;
 
     Scene                                   &scene_;

@@ -39,6 +39,8 @@ namespace valsalva::structure
     std::map<dealii::types::material_id, MaterialParameters> materials;
     FibreParameters                                    fibres;
     PartBoundaryConditions                             conditions;
+    /// d at the start of a coupled run (cm, "dx; dy[; dz]" in x, y, z); empty: zero.
+    std::string                                        initial_displacement;
     /// The number of Driessen parameter sets this part sweeps over (1 without a sweep).
     unsigned int n_parameter_sets() const;
     /// The part's materials for run @p run of the sweep.

@@ -1,0 +1,97 @@
+#pragma once
+/**
+ * The Lagrangian parts of a coupled (fluid + structure + coupling) scene and the explicit IBFE
+ * time step that moves them with the fluid, as the fluid run calls it:
+ *
+ *   before_fluid_step:  U^n = interpolate(u^n) at chi^n;  chi^{n+1/2} = chi^n + dt/2 U^n;
+ *                       F^{n+1/2} = forces at chi^{n+1/2};  spread F^{n+1/2} into the fluid;
+ *   (the fluid steps u^n -> u^{n+1})
+ *   after_fluid_step:   U^{n+1/2} = interpolate((u^n + u^{n+1}) / 2) at chi^{n+1/2};
+ *                       chi^{n+1} = chi^n + dt U^{n+1/2}.
+ *
+ * This is the midpoint rule (forward Euler positions are known to be unstable for IB). A
+ * stability guard stops the run with a message when a part moves more than a set fraction of an
+ * Eulerian spacing in one step or an element inverts. Each step yields diagnostics per part:
+ * elastic energy, volume, enclosed volume, largest displacement and step, and the defects of
+ * force spreading and of the adjointness of the two operators. The Eulerian mesh can be kept
+ * at a given level in a band around every part (structure-aware refinement).
+ */
+#include <valsalva/coupling/immersed_coupling.h>
+#include <valsalva/fluid/navier_stokes.h>
+#include <valsalva/io/output_files.h>
+#include <valsalva/scene/scene.h>
+#include <valsalva/structure/elastic_forces.h>
+#include <valsalva/structure/fibres.h>
+#include <valsalva/structure/materials.h>
+#include <valsalva/structure/part.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace valsalva
+{
+  /// The "Coupling" section: the guard, the mass of the force density, the refinement band and
+  /// one "Part NAME" subsection per part.
+  struct CouplingSceneParameters
+  {
+    double       max_step_fraction = 0.5; ///< Eulerian spacings per step
+    bool         lumped_mass       = true;
+    unsigned int band_level        = 0;   ///< 0: no band refinement
+    double       band_width        = 2;   ///< Eulerian spacings beyond the kernel's reach
+    unsigned int band_interval     = 10;  ///< steps between re-refinements of the band
+    std::map<std::string, coupling::CouplingParameters>        parts;
+    std::map<std::string, std::set<dealii::types::boundary_id>> enclosing_ids;
+
+    static void declare_parameters(dealii::ParameterHandler &prm, const std::vector<std::string> &part_names);
+    void        parse_parameters(dealii::ParameterHandler &prm, const std::vector<std::string> &part_names);
+  };
+
+  template <int dim>
+  class ImmersedStructures
+  {
+  public:
+    ImmersedStructures(Scene &scene, fluid::NavierStokes<dim> &fluid, dealii::TimerOutput &timer, std::ostream &log);
+    ~ImmersedStructures();
+
+    std::vector<std::string> report() const;
+    /// Sets the initial displacements and places the points (after the fluid mesh is final).
+    void start();
+    void before_fluid_step(const double dt);
+    /// @p old_solution: the fluid solution before the step (with ghosts).
+    void after_fluid_step(const dealii::TrilinosWrappers::MPI::BlockVector &old_solution, const double dt,
+                          const unsigned int step);
+
+    /// Flags cells near the parts for refinement to the band level (and others above the base
+    /// level for coarsening if @p coarsen_elsewhere); true if any cell is flagged.
+    bool mark_band(dealii::parallel::distributed::Triangulation<dim> &triangulation, const bool coarsen_elsewhere) const;
+    /// After the fluid mesh changed (refinement): the couplings recompute spacing and search.
+    void fluid_mesh_changed();
+    const CouplingSceneParameters &parameters() const { return parameters_; }
+
+    std::vector<std::string> column_names() const;
+    std::vector<double>      column_values() const;
+    void                     write_fields(const unsigned int step, const double time);
+    std::vector<io::JsonObject> summary() const;
+
+  private:
+    struct CoupledPart;
+    void measure(CoupledPart &p) const;
+
+    Scene                                    &scene_;
+    fluid::NavierStokes<dim>                 &fluid_;
+    dealii::TimerOutput                      &timer_;
+    dealii::ConditionalOStream                log_;
+    CouplingSceneParameters                   parameters_;
+    std::vector<std::unique_ptr<CoupledPart>> parts_;
+    /// Per velocity component, the FE vector of the constant unit velocity (total spread force).
+    std::vector<dealii::TrilinosWrappers::MPI::Vector> unit_velocities_;
+  };
+} // namespace valsalva

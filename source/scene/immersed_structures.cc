@@ -1,0 +1,472 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
+#include <valsalva/fluid/boundary_conditions.h>
+#include <valsalva/scene/immersed_structures.h>
+#include <valsalva/scene/part_output.h>
+#include <valsalva/structure/part_geometry.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/boost_adaptors/bounding_box.h>
+#include <deal.II/boost_adaptors/point.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/numerics/rtree.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace valsalva
+{
+  using namespace dealii;
+  using Vector      = TrilinosWrappers::MPI::Vector;
+  using BlockVector = TrilinosWrappers::MPI::BlockVector;
+
+  void CouplingSceneParameters::declare_parameters(ParameterHandler &prm, const std::vector<std::string> &part_names)
+  {
+    prm.enter_subsection("Coupling");
+    prm.declare_entry("Max displacement per step", "0.5", Patterns::Double(0),
+                      "Stability guard: the run stops with an error when a part moves more than this many "
+                      "Eulerian node spacings in one time step (the explicit coupling is then unstable or "
+                      "inaccurate; reduce the time step).");
+    prm.declare_entry("Force density mass", "lumped", Patterns::Selection("lumped|consistent"),
+                      "Mass matrix that turns nodal forces into the force density that is spread (and the "
+                      "interpolated velocity into the part's velocity field): lumped (HRZ) or consistent.");
+    prm.declare_entry("Band refinement level", "0", Patterns::Integer(0),
+                      "Structure-aware refinement: fluid cells within the kernel's reach plus Band width of a "
+                      "part are refined to this level (counted from the coarse mesh) and re-refined as the "
+                      "parts move; 0: off.");
+    prm.declare_entry("Band width", "2", Patterns::Double(0),
+                      "Extra width of the refined band beyond the kernel's reach, in Eulerian node spacings "
+                      "at the band level.");
+    prm.declare_entry("Band interval", "10", Patterns::Integer(1), "Time steps between re-refinements of the band.");
+    for (const auto &name : part_names)
+      {
+        prm.enter_subsection("Part " + name);
+        coupling::CouplingParameters::declare_parameters(prm);
+        prm.declare_entry("Enclosing boundary ids", "", Patterns::Anything(),
+                          "Boundary ids of the part that together close a curve (2d) or surface (3d): the "
+                          "enclosed area or volume is reported each step (the fluid trapped inside must keep it).");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void CouplingSceneParameters::parse_parameters(ParameterHandler &prm, const std::vector<std::string> &part_names)
+  {
+    prm.enter_subsection("Coupling");
+    max_step_fraction = prm.get_double("Max displacement per step");
+    check_positive("Coupling/Max displacement per step", max_step_fraction);
+    lumped_mass   = prm.get("Force density mass") == "lumped";
+    band_level    = prm.get_integer("Band refinement level");
+    band_width    = prm.get_double("Band width");
+    band_interval = prm.get_integer("Band interval");
+    for (const auto &name : part_names)
+      {
+        const std::string path = "Coupling/Part " + name;
+        prm.enter_subsection("Part " + name);
+        parts[name].parse_parameters(prm, path);
+        const std::string ids = prm.get("Enclosing boundary ids");
+        if (!ids.empty())
+          {
+            const auto list     = parse_boundary_ids(path + "/Enclosing boundary ids", ids);
+            enclosing_ids[name] = std::set<types::boundary_id>(list.begin(), list.end());
+          }
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  template <int dim>
+  struct ImmersedStructures<dim>::CoupledPart
+  {
+    const structure::PartParameters                       *parameters = nullptr;
+    std::unique_ptr<structure::Part<dim>>                  part;
+    std::unique_ptr<structure::FibreField<dim>>            fibres;
+    structure::MaterialMap                                 materials;
+    std::unique_ptr<structure::ElasticForces<dim>>         forces;
+    std::unique_ptr<structure::ForceDensityProjection<dim>> projection;
+    std::unique_ptr<coupling::ImmersedCoupling<dim>>       coupling;
+    std::unique_ptr<io::PvdRecord>                         record;
+    Vector d_start, U_start;   ///< owned: d^n and U^n
+    Vector d_half, F_half;     ///< with ghosts
+    Vector spread;             ///< this part's spread force (fluid velocity layout)
+
+    // Diagnostics of the last step.
+    double energy = 0, volume = 0, enclosed = 0, max_displacement = 0, step_fraction = 0, force_defect = 0,
+           adjoint_defect = 0;
+    structure::BoundaryShape<dim> shape; ///< of the enclosing boundary
+    unsigned int max_rule = 0;
+
+    Vector ghosted(const Vector &owned) const
+    {
+      Vector v(part->locally_owned_dofs(), part->locally_relevant_dofs(), part->comm());
+      v = owned;
+      return v;
+    }
+  };
+
+  template <int dim>
+  ImmersedStructures<dim>::~ImmersedStructures() = default;
+
+  template <int dim>
+  ImmersedStructures<dim>::ImmersedStructures(Scene &scene, fluid::NavierStokes<dim> &fluid, TimerOutput &timer,
+                                              std::ostream &log)
+    : scene_(scene)
+    , fluid_(fluid)
+    , timer_(timer)
+    , log_(log, Utilities::MPI::this_mpi_process(fluid.communicator()) == 0)
+  {
+    const auto              &structure = scene.structure();
+    std::vector<std::string> names;
+    for (const auto &p : structure.parts)
+      names.push_back(p.name);
+    parameters_.parse_parameters(scene.prm(), names);
+    AssertThrow(structure.n_runs() == 1,
+                ExcSceneError("Structure: a coupled scene runs one parameter set; the Driessen materials list " +
+                              std::to_string(structure.n_runs()) +
+                              " (sweeps over sets are for structure-only scenes). Keep one set in Parameter sets."));
+    MPI_Comm comm = fluid.communicator();
+    for (const auto &p : structure.parts)
+      {
+        const std::string path = "Structure/Part " + p.name + "/Boundary conditions";
+        for (const auto &[id, condition] : p.conditions.conditions)
+          AssertThrow(condition.type == "free" || condition.type == "pressure",
+                      ExcInvalidEntry(path + "/Boundary " + std::to_string(id) + "/Type", condition.type,
+                                      "in a coupled scene a part moves with the fluid and cannot be held by "
+                                      "constraints: use free or pressure, and anchor it with Tether stiffness"));
+        auto c        = std::make_unique<CoupledPart>();
+        c->parameters = &p;
+        c->part       = std::make_unique<structure::Part<dim>>(p.name, p.discretisation, comm);
+        p.conditions.check_against_mesh(collect_boundary_ids(c->part->triangulation()), path);
+        if (parameters_.enclosing_ids.count(p.name))
+          {
+            const auto mesh_ids = collect_boundary_ids(c->part->triangulation());
+            for (const auto id : parameters_.enclosing_ids.at(p.name))
+              AssertThrow(mesh_ids.count(id),
+                          ExcInvalidEntry("Coupling/Part " + p.name + "/Enclosing boundary ids", std::to_string(id),
+                                          "the part's mesh has boundary ids " + format_boundary_ids(mesh_ids)));
+          }
+        c->fibres     = std::make_unique<structure::FibreField<dim>>(*c->part, p.fibres);
+        c->materials  = p.build_materials(0);
+        c->forces     = std::make_unique<structure::ElasticForces<dim>>(*c->part, c->materials, *c->fibres, p.conditions);
+        c->projection = std::make_unique<structure::ForceDensityProjection<dim>>(*c->part, parameters_.lumped_mass);
+        c->coupling   = std::make_unique<coupling::ImmersedCoupling<dim>>(parameters_.parts.at(p.name), *c->part,
+                                                                         fluid.dof_handler(), fluid.mapping(),
+                                                                         fluid.hanging_node_constraints());
+        c->record = std::make_unique<io::PvdRecord>(scene.parameters().output_directory + "/" + p.name + ".pvd", comm);
+        parts_.push_back(std::move(c));
+      }
+    fluid_mesh_changed();
+  }
+
+  template <int dim>
+  std::vector<std::string> ImmersedStructures<dim>::report() const
+  {
+    std::vector<std::string> lines;
+    for (const auto &p : parts_)
+      lines.push_back("coupled part " + p->part->name() + ": " + p->parameters->discretisation.element + ", " +
+                      std::to_string(p->part->triangulation().n_active_cells()) + " cells, " +
+                      std::to_string(p->part->n_dofs()) + " DoFs, kernel " +
+                      coupling::kernel_name(p->coupling->parameters().kernel) + ", point density " +
+                      Utilities::to_string(p->coupling->parameters().point_density));
+    return lines;
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::fluid_mesh_changed()
+  {
+    for (auto &p : parts_)
+      {
+        p->coupling->reinit();
+        p->spread.reinit(fluid_.owned_partitioning()[0], fluid_.communicator());
+      }
+    unit_velocities_.clear();
+    for (unsigned int c = 0; c < dim; ++c)
+      {
+        ComponentMask mask(dim + 1, false);
+        mask.set(c, true);
+        const IndexSet dofs = DoFTools::extract_dofs(fluid_.dof_handler(), mask);
+        Vector         e(fluid_.owned_partitioning()[0], fluid_.communicator());
+        for (const auto i : dofs)
+          if (e.in_local_range(i))
+            e(i) = 1;
+        e.compress(VectorOperation::insert);
+        unit_velocities_.push_back(e);
+      }
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::start()
+  {
+    for (auto &p : parts_)
+      {
+        auto d = p->part->make_vector();
+        if (!p->parameters->initial_displacement.empty())
+          {
+            const auto initial = fluid::make_expression<dim>("Structure/Part " + p->part->name() + "/Initial displacement",
+                                                             p->parameters->initial_displacement, dim);
+            VectorTools::interpolate(p->part->mapping(), p->part->dof_handler(), *initial, d);
+          }
+        p->part->set_displacement(d);
+        p->part->set_velocity(p->part->make_vector());
+        p->coupling->move_points(p->part->displacement());
+        measure(*p);
+        Vector f = p->part->make_vector();
+        p->energy = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
+        log_ << "Coupled part " << p->part->name() << ": " << p->coupling->n_global_points()
+             << " Lagrangian points, Eulerian spacing " << p->coupling->spacing() << " cm, kernel "
+             << coupling::kernel_name(p->coupling->parameters().kernel) << std::endl;
+      }
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::before_fluid_step(const double dt)
+  {
+    auto &external = fluid_.external_force();
+    external       = 0;
+    for (auto &p : parts_)
+      {
+        auto &part = *p->part;
+        {
+          TimerOutput::Scope t(timer_, "coupling: points and search");
+          p->coupling->move_points(part.displacement());
+        }
+        p->U_start = part.make_vector();
+        {
+          TimerOutput::Scope t(timer_, "coupling: interpolation");
+          Vector b = part.make_vector();
+          p->coupling->interpolate(fluid_.solution(), b);
+          p->projection->project(b, p->U_start);
+        }
+        p->d_start = part.make_vector();
+        p->d_start = part.displacement();
+        Vector d_half = p->d_start;
+        d_half.add(0.5 * dt, p->U_start);
+        p->d_half = p->ghosted(d_half);
+        {
+          TimerOutput::Scope t(timer_, "coupling: forces");
+          Vector f = part.make_vector(), F = part.make_vector();
+          try
+            {
+              p->energy = p->forces->nodal_forces(p->d_half, p->ghosted(p->U_start), f);
+            }
+          catch (ExceptionBase &e)
+            {
+              std::ostringstream message;
+              e.print_info(message);
+              AssertThrow(false, ExcSceneError("Stability guard at t = " + Utilities::to_string(fluid_.time()) +
+                                               " s: " + message.str()));
+            }
+          p->projection->project(f, F);
+          p->F_half = p->ghosted(F);
+        }
+        {
+          TimerOutput::Scope t(timer_, "coupling: points and search");
+          p->coupling->move_points(p->d_half);
+        }
+        {
+          TimerOutput::Scope t(timer_, "coupling: spreading");
+          p->spread = 0;
+          p->coupling->spread(p->F_half, p->spread);
+          external += p->spread;
+        }
+      }
+    external.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::after_fluid_step(const BlockVector &old_solution, const double dt,
+                                                 const unsigned int step)
+  {
+    BlockVector midpoint_owned(fluid_.owned_partitioning(), fluid_.communicator());
+    midpoint_owned = old_solution;
+    BlockVector new_owned(fluid_.owned_partitioning(), fluid_.communicator());
+    new_owned = fluid_.solution();
+    midpoint_owned.sadd(0.5, 0.5, new_owned);
+    BlockVector midpoint(fluid_.owned_partitioning(), fluid_.relevant_partitioning(), fluid_.communicator());
+    midpoint = midpoint_owned;
+
+    for (auto &p : parts_)
+      {
+        auto  &part = *p->part;
+        Vector b = part.make_vector(), U_half = part.make_vector();
+        {
+          TimerOutput::Scope t(timer_, "coupling: interpolation");
+          p->coupling->interpolate(midpoint, b);
+          p->projection->project(b, U_half);
+        }
+        // Diagnostics of the operators at this step: the spread force integrates to the total
+        // Lagrangian force, and <spread(F), u> = <F, interpolate(u)>.
+        {
+          Vector F_owned = part.make_vector();
+          F_owned        = p->F_half;
+          double defect = 0, scale = 0;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              Vector e_part = part.make_vector();
+              // The Lagrangian total force component: int F . e_c dX = F . (M e_c) = F . b(e_c).
+              std::vector<Tensor<1, dim>> unit(p->coupling->points().n_points());
+              for (auto &u : unit)
+                u[c] = 1;
+              p->coupling->points().assemble(unit, e_part);
+              const double lagrangian = F_owned * e_part;
+              defect += std::abs(p->spread * unit_velocities_[c] - lagrangian);
+              scale += std::abs(lagrangian);
+            }
+          p->force_defect = scale > 0 ? defect / scale : 0;
+          Vector u_mid(fluid_.owned_partitioning()[0], fluid_.communicator());
+          u_mid                 = midpoint_owned.block(0);
+          const double eulerian = p->spread * u_mid, lagrangian = F_owned * b;
+          const double norm     = std::max(std::abs(eulerian), std::abs(lagrangian));
+          p->adjoint_defect     = norm > 0 ? std::abs(eulerian - lagrangian) / norm : 0;
+        }
+
+        const double motion   = dt * structure::max_nodal_norm(part, p->ghosted(U_half));
+        p->step_fraction      = motion / p->coupling->spacing();
+        if (!std::isfinite(p->step_fraction) || p->step_fraction > parameters_.max_step_fraction)
+          {
+            std::ostringstream message;
+            message << "Stability guard: part " << part.name() << " moved " << std::setprecision(3)
+                    << p->step_fraction << " Eulerian spacings (" << motion << " cm) in step " << step << " (t = "
+                    << fluid_.time() << " s), more than Coupling/Max displacement per step = "
+                    << parameters_.max_step_fraction
+                    << ". The explicit coupling is unstable or inaccurate at Time stepping/Time step = " << dt
+                    << " s; reduce it (to about "
+                    << (std::isfinite(p->step_fraction) ? dt * parameters_.max_step_fraction / p->step_fraction / 2 : dt / 10)
+                    << " s) or soften the part (tether, material).";
+            AssertThrow(false, ExcSceneError(message.str()));
+          }
+        Vector d_new = p->d_start;
+        d_new.add(dt, U_half);
+        part.set_displacement(d_new);
+        part.set_velocity(U_half);
+        p->max_rule = p->coupling->points().rule_range().second;
+        measure(*p);
+      }
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::measure(CoupledPart &p) const
+  {
+    p.volume = structure::current_volume(*p.part, p.part->displacement());
+    if (parameters_.enclosing_ids.count(p.part->name()))
+      {
+        const auto &ids = parameters_.enclosing_ids.at(p.part->name());
+        p.enclosed      = structure::enclosed_volume(*p.part, p.part->displacement(), ids);
+        p.shape         = structure::boundary_shape(*p.part, p.part->displacement(), ids);
+      }
+    p.max_displacement = structure::max_nodal_norm(*p.part, p.part->displacement());
+  }
+
+  template <int dim>
+  bool ImmersedStructures<dim>::mark_band(parallel::distributed::Triangulation<dim> &triangulation,
+                                          const bool coarsen_elsewhere) const
+  {
+    if (parameters_.band_level == 0)
+      return false;
+    std::vector<Point<dim>> points;
+    double                  reach_in_spacings = parameters_.band_width;
+    for (const auto &p : parts_)
+      {
+        points.insert(points.end(), p->coupling->all_positions().begin(), p->coupling->all_positions().end());
+        reach_in_spacings =
+          std::max(reach_in_spacings, coupling::half_support(p->coupling->parameters().kernel) + parameters_.band_width);
+      }
+    const auto         tree   = pack_rtree_of_indices(points);
+    const unsigned int degree = fluid_.fe().base_element(0).degree;
+    bool               any    = false;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const unsigned int level = cell->level();
+          // The node spacing this cell would have at the band level.
+          const double target_spacing =
+            cell->minimum_vertex_distance() / degree / std::pow(2.0, double(parameters_.band_level) - level);
+          auto box = fluid_.mapping().get_bounding_box(cell);
+          box.extend(reach_in_spacings * target_spacing);
+          std::vector<unsigned int> found;
+          tree.query(boost::geometry::index::intersects(box), std::back_inserter(found));
+          if (!found.empty())
+            {
+              cell->clear_coarsen_flag();
+              if (level < parameters_.band_level)
+                {
+                  cell->set_refine_flag();
+                  any = true;
+                }
+            }
+          else if (coarsen_elsewhere && level > 0 && !cell->refine_flag_set())
+            {
+              cell->set_coarsen_flag();
+              any = true;
+            }
+        }
+    return Utilities::MPI::logical_or(any, triangulation.get_communicator());
+  }
+
+  template <int dim>
+  std::vector<std::string> ImmersedStructures<dim>::column_names() const
+  {
+    std::vector<std::string> names;
+    for (const auto &p : parts_)
+      {
+        const std::string n = p->part->name() + "_";
+        for (const char *c : {"elastic_energy", "volume", "enclosed_volume", "enclosing_min_radius",
+                              "enclosing_max_radius", "max_displacement", "step_fraction", "spread_force_defect",
+                              "adjoint_defect", "max_points_per_direction"})
+          names.push_back(n + c);
+      }
+    return names;
+  }
+
+  template <int dim>
+  std::vector<double> ImmersedStructures<dim>::column_values() const
+  {
+    std::vector<double> values;
+    for (const auto &p : parts_)
+      for (const double v : {p->energy, p->volume, p->enclosed, p->shape.min_radius, p->shape.max_radius,
+                             p->max_displacement, p->step_fraction, p->force_defect, p->adjoint_defect,
+                             double(p->max_rule)})
+        values.push_back(v);
+    return values;
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::write_fields(const unsigned int step, const double time)
+  {
+    TimerOutput::Scope t(timer_, "output");
+    for (auto &p : parts_)
+      write_part_fields(*p->part, *p->fibres, p->forces->cell_quantities(p->part->displacement()),
+                        scene_.parameters().output_directory, step, time, true, *p->record);
+  }
+
+  template <int dim>
+  std::vector<io::JsonObject> ImmersedStructures<dim>::summary() const
+  {
+    std::vector<io::JsonObject> result;
+    for (const auto &p : parts_)
+      {
+        io::JsonObject o;
+        o.set("name", p->part->name());
+        o.set("element", p->parameters->discretisation.element);
+        o.set("cells", static_cast<long long>(p->part->triangulation().n_active_cells()));
+        o.set("dofs", static_cast<long long>(p->part->n_dofs()));
+        o.set("kernel", coupling::kernel_name(p->coupling->parameters().kernel));
+        o.set("point_density", p->coupling->parameters().point_density);
+        o.set("lagrangian_points", static_cast<long long>(p->coupling->n_global_points()));
+        o.set("eulerian_spacing", p->coupling->spacing());
+        o.set("searches", static_cast<long long>(p->coupling->n_searches()));
+        o.set("elastic_energy", p->energy);
+        o.set("volume", p->volume);
+        o.set("enclosed_volume", p->enclosed);
+        o.set("max_displacement", p->max_displacement);
+        result.push_back(o);
+      }
+    return result;
+  }
+
+  template class ImmersedStructures<2>;
+  template class ImmersedStructures<3>;
+} // namespace valsalva
