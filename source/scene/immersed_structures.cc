@@ -30,9 +30,11 @@ namespace valsalva
                       "Stability guard: the run stops with an error when a part moves more than this many "
                       "Eulerian node spacings in one time step (the explicit coupling is then unstable or "
                       "inaccurate; reduce the time step).");
-    prm.declare_entry("Force density mass", "lumped", Patterns::Selection("lumped|consistent"),
+    prm.declare_entry("Force density mass", "consistent", Patterns::Selection("lumped|consistent"),
                       "Mass matrix that turns nodal forces into the force density that is spread (and the "
-                      "interpolated velocity into the part's velocity field): lumped (HRZ) or consistent.");
+                      "interpolated velocity into the part's velocity field): consistent (a CG solve), or "
+                      "lumped (HRZ; cheaper, but it redistributes force between the nodes of an element: "
+                      "first-order force errors, -8.7 % in the pressurized-ring benchmark, doc/coupling.md).");
     prm.declare_entry("Band refinement level", "0", Patterns::Integer(0),
                       "Structure-aware refinement: fluid cells within the kernel's reach plus Band width of a "
                       "part are refined to this level (counted from the coarse mesh) and re-refined as the "
@@ -302,18 +304,21 @@ namespace valsalva
         {
           Vector F_owned = part.make_vector();
           F_owned        = p->F_half;
-          double defect = 0, scale = 0;
+          // Scale: int |F| dX, since the total force of a free part is close to zero.
+          double scale = 0, defect = 0;
+          const auto F_points = p->coupling->points().evaluate(p->F_half);
+          for (unsigned int l = 0; l < F_points.size(); ++l)
+            scale += p->coupling->points().weights()[l] * F_points[l].norm();
+          scale = Utilities::MPI::sum(scale, fluid_.communicator());
           for (unsigned int c = 0; c < dim; ++c)
             {
               Vector e_part = part.make_vector();
-              // The Lagrangian total force component: int F . e_c dX = F . (M e_c) = F . b(e_c).
-              std::vector<Tensor<1, dim>> unit(p->coupling->points().n_points());
+              // The Lagrangian total force component: sum_l w_l F(X_l) . e_c = F . b(e_c).
+              std::vector<Tensor<1, dim>> unit(F_points.size());
               for (auto &u : unit)
                 u[c] = 1;
               p->coupling->points().assemble(unit, e_part);
-              const double lagrangian = F_owned * e_part;
-              defect += std::abs(p->spread * unit_velocities_[c] - lagrangian);
-              scale += std::abs(lagrangian);
+              defect += std::abs(p->spread * unit_velocities_[c] - F_owned * e_part);
             }
           p->force_defect = scale > 0 ? defect / scale : 0;
           Vector u_mid(fluid_.owned_partitioning()[0], fluid_.communicator());

@@ -43,7 +43,7 @@ namespace valsalva
   struct CouplingSceneParameters
   {
     double       max_step_fraction = 0.5; ///< Eulerian spacings per step
-    bool         lumped_mass       = true;
+    bool         lumped_mass       = false;
     unsigned int band_level        = 0;   ///< 0: no band refinement
     double       band_width        = 2;   ///< Eulerian spacings beyond the kernel's reach
     unsigned int band_interval     = 10;  ///< steps between re-refinements of the band
