@@ -37,8 +37,9 @@ namespace valsalva
                       "first-order force errors, -8.7 % in the pressurized-ring benchmark, doc/coupling.md).");
     prm.declare_entry("Band refinement level", "0", Patterns::Integer(0),
                       "Structure-aware refinement: fluid cells within the kernel's reach plus Band width of a "
-                      "part are refined to this level (counted from the coarse mesh) and re-refined as the "
-                      "parts move; 0: off.");
+                      "part are refined to this level and re-refined as the parts move; cells elsewhere are "
+                      "coarsened back, never below the scene's mesh. Levels count from the coarse mesh, as "
+                      "deal.II does: a hyper_cube with Global refinements = 3 starts at level 3. 0: off.");
     prm.declare_entry("Band width", "2", Patterns::Double(0),
                       "Extra width of the refined band beyond the kernel's reach, in Eulerian node spacings "
                       "at the band level.");
@@ -202,6 +203,15 @@ namespace valsalva
   template <int dim>
   void ImmersedStructures<dim>::start()
   {
+    if (base_level_ == numbers::invalid_unsigned_int)
+      {
+        // Band coarsening never goes below the scene's own mesh.
+        unsigned int lowest = numbers::invalid_unsigned_int;
+        for (const auto &cell : fluid_.dof_handler().active_cell_iterators())
+          if (cell->is_locally_owned())
+            lowest = std::min<unsigned int>(lowest, cell->level());
+        base_level_ = Utilities::MPI::min(lowest, fluid_.communicator());
+      }
     for (auto &p : parts_)
       {
         auto d = p->part->make_vector();
@@ -402,7 +412,7 @@ namespace valsalva
                   any = true;
                 }
             }
-          else if (coarsen_elsewhere && level > 0 && !cell->refine_flag_set())
+          else if (coarsen_elsewhere && level > base_level_ && !cell->refine_flag_set())
             {
               cell->set_coarsen_flag();
               any = true;

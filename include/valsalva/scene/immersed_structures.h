@@ -93,5 +93,6 @@ namespace valsalva
     std::vector<std::unique_ptr<CoupledPart>> parts_;
     /// Per velocity component, the FE vector of the constant unit velocity (total spread force).
     std::vector<dealii::TrilinosWrappers::MPI::Vector> unit_velocities_;
+    unsigned int base_level_ = dealii::numbers::invalid_unsigned_int; ///< the scene's coarsest fluid level
   };
 } // namespace valsalva
