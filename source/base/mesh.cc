@@ -2,6 +2,7 @@
 #include <valsalva/base/parameters.h>
 #include <valsalva/base/mesh.h>
 
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria_base.h>
 #include <deal.II/grid/grid_generator.h>
@@ -45,6 +46,14 @@ namespace valsalva
                       "0",
                       Patterns::Integer(0, 20),
                       "Number of uniform refinements of the coarse mesh.");
+    prm.declare_entry("Boundary id regions",
+                      "",
+                      Patterns::Anything(),
+                      "Re-assigns boundary ids by region, to split a generated boundary (e.g. a flux "
+                      "measured over part of an outlet): 'id : corner : opposite corner' per box, boxes "
+                      "separated by ';', coordinates by ','. Coarse boundary faces whose centre lies in "
+                      "a box get its id (later boxes win); applied before the global refinements, so the "
+                      "coarse faces must follow the boxes' edges. Empty: the ids of the generator or file.");
   }
 
   void MeshParameters::parse_parameters(ParameterHandler &prm, const std::string &path)
@@ -56,6 +65,7 @@ namespace valsalva
     file_name           = prm.get("File");
     scale               = prm.get_double("Scale");
     global_refinements  = prm.get_integer("Global refinements");
+    boundary_id_regions = prm.get("Boundary id regions");
     check_positive(path + "/Scale", scale);
     if (source == "file")
       check_readable_file(path + "/File", file_name);
@@ -67,6 +77,41 @@ namespace valsalva
     {
       const auto dot = file_name.rfind('.');
       return dot == std::string::npos ? "" : file_name.substr(dot + 1);
+    }
+  } // namespace
+
+  namespace
+  {
+    template <int dim>
+    void assign_boundary_id_regions(Triangulation<dim> &tria, const MeshParameters &parameters)
+    {
+      const std::string entry = parameters.path + "/Boundary id regions";
+      for (const auto &region : split_and_trim(parameters.boundary_id_regions, ';'))
+        {
+          const auto pieces = split_and_trim(region, ':');
+          AssertThrow(pieces.size() == 3,
+                      ExcInvalidEntry(entry, parameters.boundary_id_regions,
+                                      "each region is 'id : corner : opposite corner', regions separated by ';'"));
+          const auto ids     = parse_boundary_ids(entry, pieces[0]);
+          const auto corners = parse_points<dim>(entry, pieces[1] + ";" + pieces[2]);
+          AssertThrow(ids.size() == 1, ExcInvalidEntry(entry, region, "give one boundary id per region"));
+          Point<dim> lower, upper;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              lower[d] = std::min(corners[0][d], corners[1][d]);
+              upper[d] = std::max(corners[0][d], corners[1][d]);
+            }
+          const BoundingBox<dim> box(std::make_pair(lower, upper));
+          unsigned int           faces = 0;
+          for (const auto &cell : tria.active_cell_iterators())
+            for (const auto &face : cell->face_iterators())
+              if (face->at_boundary() && box.point_inside(face->center(), 1e-10))
+                {
+                  face->set_boundary_id(ids[0]);
+                  ++faces;
+                }
+          AssertThrow(faces > 0, ExcInvalidEntry(entry, region, "no boundary face of the coarse mesh has its centre in this box"));
+        }
     }
   } // namespace
 
@@ -130,6 +175,7 @@ namespace valsalva
       }
     if (parameters.scale != 1.0)
       GridTools::scale(parameters.scale, tria);
+    assign_boundary_id_regions(tria, parameters);
     tria.refine_global(parameters.global_refinements);
   }
 

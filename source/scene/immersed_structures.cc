@@ -97,7 +97,7 @@ namespace valsalva
     Vector spread;             ///< this part's spread force (fluid velocity layout)
 
     // Diagnostics of the last step.
-    double energy = 0, volume = 0, enclosed = 0, max_displacement = 0, step_fraction = 0, force_defect = 0,
+    double energy = 0, volume = 0, enclosed = 0, max_displacement = 0, max_velocity = 0, step_fraction = 0, force_defect = 0,
            adjoint_defect = 0;
     structure::BoundaryShape<dim> shape; ///< of the enclosing boundary
     unsigned int max_rule = 0;
@@ -373,6 +373,7 @@ namespace valsalva
         p.shape         = structure::boundary_shape(*p.part, p.part->displacement(), ids);
       }
     p.max_displacement = structure::max_nodal_norm(*p.part, p.part->displacement());
+    p.max_velocity     = structure::max_nodal_norm(*p.part, p.part->velocity());
   }
 
   template <int dim>
@@ -429,7 +430,7 @@ namespace valsalva
       {
         const std::string n = p->part->name() + "_";
         for (const char *c : {"elastic_energy", "volume", "enclosed_volume", "enclosing_min_radius",
-                              "enclosing_max_radius", "max_displacement", "step_fraction", "spread_force_defect",
+                              "enclosing_max_radius", "max_displacement", "max_velocity", "step_fraction", "spread_force_defect",
                               "adjoint_defect", "max_points_per_direction"})
           names.push_back(n + c);
       }
@@ -442,7 +443,7 @@ namespace valsalva
     std::vector<double> values;
     for (const auto &p : parts_)
       for (const double v : {p->energy, p->volume, p->enclosed, p->shape.min_radius, p->shape.max_radius,
-                             p->max_displacement, p->step_fraction, p->force_defect, p->adjoint_defect,
+                             p->max_displacement, p->max_velocity, p->step_fraction, p->force_defect, p->adjoint_defect,
                              double(p->max_rule)})
         values.push_back(v);
     return values;

@@ -20,6 +20,8 @@ namespace valsalva
     std::string  file_name;
     double       scale              = 1.0;
     unsigned int global_refinements = 0;
+    /// "id : corner : corner; ..." boxes whose boundary faces get the id (applied before refinement)
+    std::string  boundary_id_regions;
     std::string  path = "Mesh"; ///< subsection path, for error messages
 
     static void declare_parameters(dealii::ParameterHandler &prm);
