@@ -2,7 +2,7 @@
 """Accuracy against cost of the immersed coupling on the two ring benchmarks.
 
 1. The relaxing prestretched ring (prm/benchmarks/relaxing_ring_2d.prm) to t = 0.15 s, for every
-   kernel (variational, IB_3, IB_4, IB_6) at three Eulerian resolutions (h = 1/64, 1/128, 1/256:
+   kernel (variational, IB_3, IB_4, IB_6) at three Eulerian resolutions (h = 1/32, 1/64, 1/128:
    global refinements 4, 5, 6 of Q2 cells) and, at the middle one, three Lagrangian point
    densities (1, 2, 4). Errors against the exact behaviour: the drift of the enclosed area (exact:
    0) and the departure from the equilibrium circle, (r_max - r_min) / r_mean of the inner
@@ -105,7 +105,7 @@ def main():
     for j, res in results:
         if j[0] != "laplace":
             continue
-        row = dict(mass=j[1], h=f"1/{2 ** j[2] * 2}", ring_cells=32 * 2 ** j[3])
+        row = dict(mass=j[1], h=f"1/{2 ** j[2] * 2}", ring_cells=16 * 2 ** j[3])
         if "failed" in res:
             row["failed"] = res["failed"]
         else:
