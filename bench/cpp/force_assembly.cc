@@ -48,12 +48,9 @@ int main(int argc, char **argv)
   for (const Case &c : {Case{"Q1", "24, 16, 2", 2}, Case{"Q1", "24, 16, 2", 3}, Case{"P2", "12, 8, 1", 3},
                         Case{"P2", "12, 8, 1", 4}})
     {
-      PartDiscretisation d;
-      d.element                  = c.element;
-      d.quadrature_points        = c.points;
-      d.mesh.source              = "generator";
-      d.mesh.generator_name      = "idealised_leaflet";
-      d.mesh.generator_arguments = "1.2 : 1.4 : 0.25 : 0.05 : 57 : " + c.cells;
+      PartDiscretisation d =
+        PartDiscretisation::generated(c.element, "idealised_leaflet", "1.2 : 1.4 : 0.25 : 0.05 : 57 : " + c.cells);
+      d.quadrature_points = c.points;
       Part<3>         part("leaflet", d, MPI_COMM_WORLD);
       const FibreParameters fp = FibreParameters::idealised_leaflet();
       const FibreField<3> fibres(part, fp);

@@ -27,15 +27,6 @@ namespace valsalva::structure
                                     "a part name is used in file names: letters, digits, '_' and '-' only"));
       return names;
     }
-
-    const PartKeys &keys_of(const StructureKeys &keys, const std::string &name)
-    {
-      static const PartKeys none;
-      for (const auto &[n, k] : keys)
-        if (n == name)
-          return k;
-      return none;
-    }
   } // namespace
 
   void StructureParameters::declare_parameters(ParameterHandler &prm, const StructureKeys &keys)

@@ -31,16 +31,6 @@ using testing::out;
 
 namespace
 {
-  PartDiscretisation discretisation(const std::string &element, const std::string &generator, const std::string &arguments)
-  {
-    PartDiscretisation d;
-    d.element                  = element;
-    d.mesh.source              = "generator";
-    d.mesh.generator_name      = generator;
-    d.mesh.generator_arguments = arguments;
-    return d;
-  }
-
   TrilinosWrappers::MPI::Vector interpolate(const Part<3> &part, const std::string &expressions)
   {
     FunctionParser<3> f(3);
@@ -153,7 +143,7 @@ int main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   {
-    Part<3> leaflet("leaflet", discretisation("P2", "idealised_leaflet", "1.2 : 1.4 : 0.25 : 0.05 : 57 : 6, 4, 1"), MPI_COMM_WORLD);
+    Part<3> leaflet("leaflet", PartDiscretisation::generated("P2", "idealised_leaflet", "1.2 : 1.4 : 0.25 : 0.05 : 57 : 6, 4, 1"), MPI_COMM_WORLD);
     const FibreParameters fp = FibreParameters::idealised_leaflet();
     const FibreField<3> fibres(leaflet, fp);
     MaterialMap         materials;
@@ -169,7 +159,7 @@ int main(int argc, char **argv)
     check_force_density("P2 leaflet", leaflet);
   }
   {
-    Part<3> block("block", discretisation("Q2", "hyper_rectangle", "0, 0, 0 : 1, 0.5, 0.5 : true"), MPI_COMM_WORLD);
+    Part<3> block("block", PartDiscretisation::generated("Q2", "hyper_rectangle", "0, 0, 0 : 1, 0.5, 0.5 : true"), MPI_COMM_WORLD);
     FibreParameters     none;
     const FibreField<3> fibres(block, none);
     MaterialMap         materials;

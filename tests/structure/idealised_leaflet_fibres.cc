@@ -29,12 +29,7 @@ namespace
 {
   PartDiscretisation leaflet(const std::string &element, const std::string &cells)
   {
-    PartDiscretisation d;
-    d.element                  = element;
-    d.mesh.source              = "generator";
-    d.mesh.generator_name      = "idealised_leaflet";
-    d.mesh.generator_arguments = "1.2 : 1.4 : 0.25 : 0.05 : 57 : " + cells;
-    return d;
+    return PartDiscretisation::generated(element, "idealised_leaflet", "1.2 : 1.4 : 0.25 : 0.05 : 57 : " + cells);
   }
 
   double attachment_area(const Part<3> &part)
