@@ -146,29 +146,43 @@ namespace valsalva::coupling
     };
     if (parameters_.kernel == Kernel::variational)
       {
-        std::vector<double> holders(n, 0.0);
-        for (auto &c : candidates_)
-          {
-            c.unit_points.assign(c.points.size(), Point<dim>());
-            for (unsigned int k = 0; k < c.points.size(); ++k)
-              {
-                const unsigned int l = c.points[k];
-                Point<dim>         unit;
-                bool               inside = false;
-                try
-                  {
-                    unit   = fluid_mapping_.transform_real_to_unit_cell(c.cell, all_positions_[l]);
-                    inside = c.cell->reference_cell().contains_point(unit, 1e-10);
-                  }
-                catch (const typename Mapping<dim>::ExcTransformationFailed &)
-                  {}
-                // A point not inside is marked with an invalid unit coordinate.
-                c.unit_points[k] = inside ? unit : Point<dim>::unit_vector(0) * (-1.0);
-                if (inside)
-                  holders[l] += 1;
-              }
-          }
+        // Each point is held by the cells that contain it; a point that has drifted just outside
+        // the fluid mesh (a part touching the boundary) by the cells it is nearest to, within
+        // the search margin, which extrapolate the velocity a little.
+        // claim(): marks the points of each cell inside it (within @p tolerance in unit
+        // coordinates) and counts them in @p counts; with @p held, only points nobody holds.
+        auto claim = [&](const double tolerance, std::vector<double> &counts, const std::vector<double> *held) {
+          for (auto &c : candidates_)
+            {
+              if (!held)
+                c.unit_points.assign(c.points.size(), Point<dim>::unit_vector(0) * (-1.0)); // -1: not held
+              for (unsigned int k = 0; k < c.points.size(); ++k)
+                {
+                  const unsigned int l = c.points[k];
+                  if (held && (*held)[l] != 0)
+                    continue;
+                  try
+                    {
+                      const Point<dim> unit = fluid_mapping_.transform_real_to_unit_cell(c.cell, all_positions_[l]);
+                      if (c.cell->reference_cell().contains_point(unit, tolerance))
+                        {
+                          c.unit_points[k] = unit;
+                          counts[l] += 1;
+                        }
+                    }
+                  catch (const typename Mapping<dim>::ExcTransformationFailed &)
+                    {}
+                }
+            }
+        };
+        std::vector<double> holders(n, 0.0), near_holders(n, 0.0);
+        claim(1e-10, holders, nullptr);
         Utilities::MPI::sum(holders, comm_, holders);
+        claim(parameters_.search_margin, near_holders, &holders);
+        Utilities::MPI::sum(near_holders, comm_, near_holders);
+        for (unsigned int l = 0; l < n; ++l)
+          if (holders[l] == 0)
+            holders[l] = near_holders[l];
         correction_a_.assign(n, 0.0);
         correction_b_.assign(n, Tensor<1, dim>());
         for (unsigned int l = 0; l < n; ++l)
