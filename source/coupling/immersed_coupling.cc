@@ -115,7 +115,7 @@ namespace valsalva::coupling
           if (!found.empty())
             {
               std::sort(found.begin(), found.end());
-              candidates_.push_back({cell, std::move(found), {}});
+              candidates_.push_back({cell, std::move(found), {}, {}, {}});
             }
         }
     searched_positions_ = all_positions_;
@@ -183,6 +183,17 @@ namespace valsalva::coupling
         for (unsigned int l = 0; l < n; ++l)
           if (holders[l] == 0)
             holders[l] = near_holders[l];
+        for (auto &c : candidates_)
+          {
+            c.held.clear();
+            c.held_unit_points.clear();
+            for (unsigned int k = 0; k < c.points.size(); ++k)
+              if (c.unit_points[k][0] >= -0.5)
+                {
+                  c.held.push_back(c.points[k]);
+                  c.held_unit_points.push_back(c.unit_points[k]);
+                }
+          }
         correction_a_.assign(n, 0.0);
         correction_b_.assign(n, Tensor<1, dim>());
         for (unsigned int l = 0; l < n; ++l)
@@ -281,17 +292,10 @@ namespace valsalva::coupling
     if (parameters_.kernel == Kernel::variational)
       for (const auto &c : candidates_)
         {
-          std::vector<Point<dim>>   inside;
-          std::vector<unsigned int> held;
-          for (unsigned int k = 0; k < c.points.size(); ++k)
-            if (c.unit_points[k][0] >= -0.5)
-              {
-                inside.push_back(c.unit_points[k]);
-                held.push_back(c.points[k]);
-              }
-          if (inside.empty())
+          if (c.held.empty())
             continue;
-          FEValues<dim> values(fluid_mapping_, fe, Quadrature<dim>(inside), update_values);
+          const auto   &held = c.held;
+          FEValues<dim> values(fluid_mapping_, fe, Quadrature<dim>(c.held_unit_points), update_values);
           values.reinit(c.cell);
           cell_rhs = 0;
           for (unsigned int p = 0; p < held.size(); ++p)
@@ -342,19 +346,12 @@ namespace valsalva::coupling
     if (parameters_.kernel == Kernel::variational)
       for (const auto &c : candidates_)
         {
-          std::vector<Point<dim>>   inside;
-          std::vector<unsigned int> held;
-          for (unsigned int k = 0; k < c.points.size(); ++k)
-            if (c.unit_points[k][0] >= -0.5)
-              {
-                inside.push_back(c.unit_points[k]);
-                held.push_back(c.points[k]);
-              }
-          if (inside.empty())
+          if (c.held.empty())
             continue;
-          FEValues<dim> values(fluid_mapping_, fe, Quadrature<dim>(inside), update_values);
+          const auto   &held = c.held;
+          FEValues<dim> values(fluid_mapping_, fe, Quadrature<dim>(c.held_unit_points), update_values);
           values.reinit(c.cell);
-          u.resize(inside.size());
+          u.resize(held.size());
           values[velocity].get_function_values(solution, u);
           for (unsigned int p = 0; p < held.size(); ++p)
             for (unsigned int d = 0; d < dim; ++d)

@@ -91,8 +91,11 @@ namespace valsalva::coupling
     {
       typename dealii::DoFHandler<dim>::active_cell_iterator cell;
       std::vector<unsigned int>                              points;
-      /// variational: the unit coordinates of the points inside the cell (others are dropped).
+      /// variational: the unit coordinates of every candidate (x < -0.5: not in this cell), and
+      /// the points the cell holds with their unit coordinates.
       std::vector<dealii::Point<dim>> unit_points;
+      std::vector<unsigned int>       held;
+      std::vector<dealii::Point<dim>> held_unit_points;
     };
 
     void search();
