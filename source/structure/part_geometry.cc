@@ -8,6 +8,24 @@ namespace valsalva::structure
 {
   using namespace dealii;
 
+  namespace
+  {
+    /// Calls @p work with @p values reinitialised on every locally owned boundary face whose id is in @p ids.
+    template <int dim, typename Work>
+    void for_each_face_with_ids(const Part<dim> &part, const std::set<types::boundary_id> &ids,
+                                FEFaceValues<dim> &values, const Work &work)
+    {
+      for (const auto &cell : part.dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && ids.count(cell->face(f)->boundary_id()))
+              {
+                values.reinit(cell, f);
+                work();
+              }
+    }
+  } // namespace
+
   template <int dim>
   double current_volume(const Part<dim> &part, const TrilinosWrappers::MPI::Vector &d)
   {
@@ -38,12 +56,7 @@ namespace valsalva::structure
     std::vector<Tensor<1, dim>>      d_values(part.face_quadrature().size());
     std::vector<Tensor<2, dim>>      grad(part.face_quadrature().size());
     double                           flux = 0;
-    for (const auto &cell : part.dof_handler().active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const auto f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && ids.count(cell->face(f)->boundary_id()))
-            {
-              values.reinit(cell, f);
+    for_each_face_with_ids(part, ids, values, [&]() {
               values[displacement].get_function_values(d, d_values);
               values[displacement].get_function_gradients(d, grad);
               for (unsigned int q = 0; q < d_values.size(); ++q)
@@ -54,7 +67,7 @@ namespace valsalva::structure
                   const Tensor<1, dim> n_da = determinant(F) * transpose(invert(F)) * values.normal_vector(q);
                   flux += (values.quadrature_point(q) + d_values[q]) * n_da * values.JxW(q);
                 }
-            }
+            });
     return std::abs(Utilities::MPI::sum(flux, part.comm())) / dim;
   }
 
@@ -68,19 +81,14 @@ namespace valsalva::structure
     std::vector<Tensor<1, dim>>      d_values(part.face_quadrature().size());
     std::vector<Point<dim>>          points;
     std::vector<double>              weights;
-    for (const auto &cell : part.dof_handler().active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const auto f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && ids.count(cell->face(f)->boundary_id()))
-            {
-              values.reinit(cell, f);
+    for_each_face_with_ids(part, ids, values, [&]() {
               values[displacement].get_function_values(d, d_values);
               for (unsigned int q = 0; q < d_values.size(); ++q)
                 {
                   points.push_back(values.quadrature_point(q) + d_values[q]);
                   weights.push_back(values.JxW(q));
                 }
-            }
+            });
     // Centroid of the (reference-weighted) boundary points.
     Tensor<1, dim> sum;
     double         total = 0;
