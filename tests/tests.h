@@ -118,6 +118,41 @@ namespace valsalva::testing
       std::cerr << what << " = " << std::setprecision(10) << value << std::endl;
   }
 
+  /// A small valid fluid scene (Poiseuille inflow into a unit square, 2 steps) that bad-input
+  /// tests alter in one place each.
+  inline const std::string small_channel_scene = R"(
+subsection Scene
+  set Output directory = bad_input_output
+end
+subsection Time stepping
+  set Time step = 0.1
+  set End time  = 0.2
+end
+subsection Fluid
+  set Viscosity = 1
+  subsection Mesh
+    set Generator           = hyper_rectangle
+    set Generator arguments = 0, 0 : 1, 1 : true
+  end
+  subsection Boundary conditions
+    set Boundary ids = 0, 1, 2, 3
+    subsection Boundary 0
+      set Type     = velocity
+      set Velocity = y*(1-y); 0
+    end
+    subsection Boundary 1
+      set Type = do-nothing
+    end
+    subsection Boundary 2
+      set Type = no-slip
+    end
+    subsection Boundary 3
+      set Type = no-slip
+    end
+  end
+end
+)";
+
   // Bad-input checks: a scene text altered in one place must fail with a message naming words.
   inline std::string join_words(const std::vector<std::string> &words)
   {

@@ -95,6 +95,13 @@ namespace valsalva
     AssertThrow(!filename.empty() && in.good(), ExcMissingFile(entry, filename));
   }
 
+  double get_positive(dealii::ParameterHandler &prm, const std::string &name, const std::string &path, const bool allow_zero)
+  {
+    const double value = prm.get_double(name);
+    check_positive(path + "/" + name, value, allow_zero);
+    return value;
+  }
+
   void check_positive(const std::string &entry, const double value, const bool allow_zero)
   {
     std::ostringstream text;

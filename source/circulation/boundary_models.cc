@@ -1,6 +1,7 @@
 #include <valsalva/base/units.h>
 #include <valsalva/circulation/boundary_models.h>
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/numbers.h>
 
 #include <cmath>
@@ -47,6 +48,32 @@ namespace valsalva::circulation
   std::vector<double> PressureSource::quantity_values() const
   {
     return {units::cgs_to_mmHg(source_pressure_), units::cgs_to_mmHg(imposed_pressure_), -flux_ / units::ml};
+  }
+
+  namespace
+  {
+    void check_state_size(const std::vector<double> &s, const std::size_t n, const char *model)
+    {
+      AssertThrow(s.size() == n, dealii::ExcMessage(std::string("The checkpoint's state of a ") + model + " has " +
+                                                    std::to_string(s.size()) + " numbers instead of " +
+                                                    std::to_string(n) + "."));
+    }
+  } // namespace
+
+  void PressureSource::set_state(const std::vector<double> &s)
+  {
+    check_state_size(s, 3, "pressure source");
+    flux_             = s[0];
+    source_pressure_  = s[1];
+    imposed_pressure_ = s[2];
+  }
+
+  void WindkesselOutlet::set_state(const std::vector<double> &s)
+  {
+    check_state_size(s, 3, "Windkessel");
+    flux_             = s[0];
+    imposed_pressure_ = s[1];
+    windkessel_.set_pressure(s[2]);
   }
 
   WindkesselOutlet::WindkesselOutlet(const ThreeElementWindkessel &windkessel, const double ramp_time)

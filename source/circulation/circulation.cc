@@ -87,16 +87,14 @@ namespace valsalva::circulation
         m.pressure_unit = unit == "mmHg" ? units::mmHg : unit == "kPa" ? units::kPa : 1.0;
         m.source_resistance         = units::resistance_to_cgs(prm.get_double("Source resistance"));
         m.characteristic_resistance = units::resistance_to_cgs(prm.get_double("Characteristic resistance"));
-        m.peripheral_resistance     = units::resistance_to_cgs(prm.get_double("Peripheral resistance"));
-        m.compliance                = units::compliance_to_cgs(prm.get_double("Compliance"));
+        const bool windkessel       = m.model == "windkessel";
+        m.peripheral_resistance     = units::resistance_to_cgs(windkessel ? get_positive(prm, "Peripheral resistance", path) :
+                                                                            prm.get_double("Peripheral resistance"));
+        m.compliance                = units::compliance_to_cgs(windkessel ? get_positive(prm, "Compliance", path) :
+                                                                            prm.get_double("Compliance"));
         m.initial_pressure          = units::mmHg_to_cgs(prm.get_double("Initial pressure"));
         m.distal_pressure           = units::mmHg_to_cgs(prm.get_double("Distal pressure"));
         m.ramp_time                 = prm.get_double("Ramp time");
-        if (m.model == "windkessel")
-          {
-            check_positive(path + "/Peripheral resistance", m.peripheral_resistance);
-            check_positive(path + "/Compliance", m.compliance);
-          }
         prm.leave_subsection();
       }
     prm.leave_subsection();
@@ -212,6 +210,48 @@ namespace valsalva::circulation
       for (const double v : model->quantity_values())
         values.push_back(v);
     return values;
+  }
+
+  std::vector<double> CycleStatistics::state() const
+  {
+    std::vector<double> s = {double(started_), last_t_, last_flow_, double(cycles_.size())};
+    for (const auto &c : cycles_)
+      s.insert(s.end(), {c.forward, c.backward, c.peak_flow, c.max_pressure, c.min_pressure, c.end});
+    return s;
+  }
+
+  void CycleStatistics::set_state(const std::vector<double> &s)
+  {
+    AssertThrow(s.size() >= 4 && s.size() == 4 + 6 * static_cast<std::size_t>(s[3]),
+                ExcMessage("The checkpoint's cycle statistics have " + std::to_string(s.size()) + " numbers, which "
+                           "does not match their cycle count."));
+    started_   = s[0] != 0;
+    last_t_    = s[1];
+    last_flow_ = s[2];
+    cycles_.resize(static_cast<std::size_t>(s[3]));
+    for (std::size_t i = 0; i < cycles_.size(); ++i)
+      {
+        const double *c = &s[4 + 6 * i];
+        cycles_[i]      = {c[0], c[1], c[2], c[3], c[4], c[5]};
+      }
+  }
+
+  void Circulation::save(io::StateArchive &archive) const
+  {
+    for (const auto &[id, model] : models_)
+      {
+        archive.set("circulation/boundary " + std::to_string(id) + "/model", model->state());
+        archive.set("circulation/boundary " + std::to_string(id) + "/cycles", statistics_.at(id).state());
+      }
+  }
+
+  void Circulation::load(const io::StateArchive &archive)
+  {
+    for (auto &[id, model] : models_)
+      {
+        model->set_state(archive.get("circulation/boundary " + std::to_string(id) + "/model"));
+        statistics_.at(id).set_state(archive.get("circulation/boundary " + std::to_string(id) + "/cycles"));
+      }
   }
 
   io::JsonObject Circulation::summary() const

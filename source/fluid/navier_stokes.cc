@@ -87,6 +87,10 @@ namespace valsalva::fluid
     initial_velocity = prm.get("Initial velocity");
     body_force       = prm.get("Body force");
     check_positive("Fluid/Density", density);
+    // Units: the commonest slip is SI (kg/m^3) in a CGS program.
+    AssertThrow(density <= 30, ExcInvalidEntry("Fluid/Density", Utilities::to_string(density),
+                                               "no liquid is denser than about 25 g/cm^3: Valsalva works in CGS "
+                                               "units (blood: 1.06 g/cm^3); divide a density in kg/m^3 by 1000"));
     check_positive("Fluid/Viscosity", viscosity);
     prm.enter_subsection("Linear solver");
     linear_tolerance       = prm.get_double("Tolerance");
@@ -914,6 +918,74 @@ namespace valsalva::fluid
     solution_       = out[0];
     old_solution_   = out[1];
     older_solution_ = out[2];
+  }
+
+  template <int dim>
+  typename NavierStokes<dim>::History NavierStokes<dim>::history() const
+  {
+    return {solution_, old_solution_, older_solution_, time_, dt_, history_steps_};
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::restore(const History &history)
+  {
+    solution_       = history.solution;
+    old_solution_   = history.old_solution;
+    older_solution_ = history.older_solution;
+    time_           = history.time;
+    dt_             = history.dt;
+    history_steps_  = history.history_steps;
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::save(const std::string &filename) const
+  {
+    parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(dof_handler_);
+    transfer.prepare_for_serialization(std::vector<const BlockVector *>{&solution_, &old_solution_, &older_solution_});
+    triangulation_.save(filename);
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::load(const std::string &filename, const History &history)
+  {
+    try
+      {
+        triangulation_.load(filename);
+      }
+    catch (ExceptionBase &e)
+      {
+        std::ostringstream message;
+        e.print_info(message);
+        AssertThrow(false, ExcSceneError("The checkpoint mesh <" + filename + "> cannot be read: " + message.str()));
+      }
+    setup_dofs();
+    parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(dof_handler_);
+    std::vector<BlockVector> in(3, BlockVector(owned_partitioning_, communicator()));
+    std::vector<BlockVector *> pointers = {&in[0], &in[1], &in[2]};
+    transfer.deserialize(pointers);
+    for (auto &v : in)
+      hanging_node_constraints_.distribute(v);
+    solution_       = in[0];
+    old_solution_   = in[1];
+    older_solution_ = in[2];
+    time_           = history.time;
+    dt_             = history.dt;
+    history_steps_  = history.history_steps;
+    make_constraints(time_);
+  }
+
+  template <int dim>
+  std::vector<double> NavierStokes<dim>::fingerprint() const
+  {
+    // Norms need vectors without ghosts.
+    std::vector<double> norms;
+    BlockVector         owned(owned_partitioning_, communicator());
+    for (const BlockVector *v : {&solution_, &old_solution_, &older_solution_})
+      {
+        owned = *v;
+        norms.push_back(owned.l2_norm());
+      }
+    return norms;
   }
 
   template <int dim>

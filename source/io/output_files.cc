@@ -1,8 +1,10 @@
 #include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
 #include <valsalva/io/output_files.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -24,6 +26,44 @@ namespace valsalva::io
     out_ << '\n' << std::flush;
   }
 
+  TimeSeriesWriter::TimeSeriesWriter(const std::string &filename, const std::vector<std::string> &columns,
+                                     MPI_Comm comm, const unsigned int last_step)
+    : columns_(columns)
+    , writer_(Utilities::MPI::this_mpi_process(comm) == 0)
+  {
+    std::string error;
+    if (writer_)
+      {
+        std::ifstream in(filename);
+        std::string   header, line, kept;
+        if (!in.good())
+          {
+            // A restart into a new output folder: a new series.
+            out_.open(filename);
+            out_ << join(columns, ",") << '\n' << std::flush;
+          }
+        else if (std::getline(in, header); header != join(columns, ","))
+          error = "The time series <" + filename + "> of the interrupted run has other columns than this scene "
+                  "writes (was the scene changed?). Restart with the scene of the interrupted run, or into a new "
+                  "Scene/Output directory.";
+        else
+          {
+            while (std::getline(in, line))
+              if (!line.empty() && std::strtod(line.c_str(), nullptr) <= last_step)
+                kept += line + "\n";
+            in.close();
+            const std::string temporary = filename + ".tmp";
+            std::ofstream(temporary) << header << '\n' << kept;
+            std::filesystem::rename(temporary, filename);
+            out_.open(filename, std::ios::app);
+          }
+        if (error.empty() && !out_.good())
+          error = "Cannot write the time series file <" + filename + ">.";
+      }
+    error = Utilities::MPI::broadcast(comm, error, 0);
+    AssertThrow(error.empty(), ExcSceneError(error));
+  }
+
   void TimeSeriesWriter::write_row(const std::vector<double> &values)
   {
     Assert(values.size() == columns_.size(), ExcDimensionMismatch(values.size(), columns_.size()));
@@ -43,6 +83,37 @@ namespace valsalva::io
   void PvdRecord::add(const double time, const std::string &piece_filename)
   {
     entries_.emplace_back(time, piece_filename);
+    write();
+  }
+
+  void PvdRecord::save(StateArchive &archive, const std::string &key) const
+  {
+    std::vector<double>      times;
+    std::vector<std::string> files;
+    for (const auto &[t, file] : entries_)
+      {
+        times.push_back(t);
+        files.push_back(file);
+      }
+    archive.set(key + "/times", times);
+    archive.set_text(key + "/files", join(files, "|"));
+  }
+
+  void PvdRecord::load(const StateArchive &archive, const std::string &key)
+  {
+    const auto &times = archive.get(key + "/times");
+    const auto  files = split_and_trim(archive.text(key + "/files"), '|');
+    AssertThrow(times.size() == files.size(),
+                ExcSceneError("The checkpoint's record of <" + filename_ + "> is inconsistent (" +
+                              std::to_string(times.size()) + " times, " + std::to_string(files.size()) + " files)."));
+    entries_.clear();
+    for (std::size_t i = 0; i < times.size(); ++i)
+      entries_.emplace_back(times[i], files[i]);
+    write();
+  }
+
+  void PvdRecord::write() const
+  {
     if (!writer_)
       return;
     const std::string temporary = filename_ + ".tmp";

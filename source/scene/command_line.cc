@@ -19,12 +19,13 @@ namespace valsalva
     const char *usage = "Usage:\n"
                         "  valsalva SCENE.prm                    run a scene (also: mpirun -np N valsalva SCENE.prm)\n"
                         "  valsalva --print-parameters [SCENE]   print the complete documented parameter file\n"
-                        "  valsalva --dry-run SCENE.prm          check a scene and report what it would build\n";
+                        "  valsalva --dry-run SCENE.prm          check a scene and report what it would build\n"
+                        "  valsalva --restart DIR SCENE.prm      continue a run from a checkpoint: DIR is a checkpoint\n"
+                        "                                        folder or an output folder (its newest checkpoint)\n";
 
     template <int dim>
-    int run_scene(Scene &scene, const bool dry_run, std::ostream &out)
+    int run_scene(Scene &scene, const bool dry_run, const std::string &restart, std::ostream &out, const MPI_Comm comm)
     {
-      const MPI_Comm     comm = MPI_COMM_WORLD;
       ConditionalOStream log(out, Utilities::MPI::this_mpi_process(comm) == 0);
       const auto        &p = scene.parameters();
       log << "Scene " << scene.filename() << " (" << dim << "d)" << std::endl;
@@ -35,6 +36,13 @@ namespace valsalva
           << std::endl;
       if (!p.has("fluid"))
         {
+          auto &prm = scene.prm();
+          prm.enter_subsection("Checkpoints");
+          const std::string restart_entry = prm.get("Restart from");
+          prm.leave_subsection();
+          AssertThrow(restart.empty() && restart_entry.empty(),
+                      ExcInvalidEntry("Checkpoints/Restart from (or --restart)", restart.empty() ? restart_entry : restart,
+                                      "a structure-only scene is quasi-static: it has no time steps to continue"));
           StructureSimulation<dim> simulation(scene, comm, out);
           if (dry_run)
             {
@@ -65,14 +73,19 @@ namespace valsalva
           log << "  output: " << p.output_directory << "/" << std::endl;
           return 0;
         }
-      simulation.run();
+      simulation.run(restart);
       return 0;
     }
   } // namespace
 
   int run_arguments(const std::vector<std::string> &arguments, std::ostream &out, std::ostream &err)
   {
-    const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    return run_arguments(arguments, out, err, MPI_COMM_WORLD);
+  }
+
+  int run_arguments(const std::vector<std::string> &arguments, std::ostream &out, std::ostream &err, MPI_Comm comm)
+  {
+    const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
     try
       {
         if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h")
@@ -89,11 +102,13 @@ namespace valsalva
             return 0;
           }
         const bool dry_run = arguments[0] == "--dry-run";
-        AssertThrow(arguments.size() == (dry_run ? 2u : 1u) && arguments.back()[0] != '-',
+        const bool restart = arguments[0] == "--restart";
+        AssertThrow(arguments.size() == (dry_run ? 2u : restart ? 3u : 1u) && arguments.back()[0] != '-',
                     ExcSceneError("Unexpected arguments.\n" + std::string(usage)));
-        Scene scene(arguments.back());
-        return scene.parameters().dimension == 2 ? run_scene<2>(scene, dry_run, out) :
-                                                   run_scene<3>(scene, dry_run, out);
+        const std::string restart_directory = restart ? arguments[1] : "";
+        Scene             scene(arguments.back());
+        return scene.parameters().dimension == 2 ? run_scene<2>(scene, dry_run, restart_directory, out, comm) :
+                                                   run_scene<3>(scene, dry_run, restart_directory, out, comm);
       }
     catch (ExceptionBase &e)
       {

@@ -1,5 +1,6 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
+#include <valsalva/base/mesh.h>
 #include <valsalva/fluid/flow_quantities.h>
 #include <valsalva/io/output_files.h>
 #include <valsalva/scene/fluid_simulation.h>
@@ -54,6 +55,19 @@ namespace valsalva
       UpdateFlags get_needed_update_flags() const override { return update_gradients; }
     };
 
+    io::CheckpointParameters parse_checkpoint_parameters(ParameterHandler &prm)
+    {
+      io::CheckpointParameters parameters;
+      parameters.parse_parameters(prm);
+      return parameters;
+    }
+
+    std::string describe_time(const double t)
+    {
+      std::ostringstream s;
+      s << std::setprecision(6) << t << " s";
+      return s.str();
+    }
   } // namespace
 
   template <int dim>
@@ -68,6 +82,9 @@ namespace valsalva
                        Triangulation<dim>::smoothing_on_refinement | Triangulation<dim>::smoothing_on_coarsening))
     , timer_(log_, TimerOutput::never, TimerOutput::wall_times)
     , fluid_record_(scene.parameters().output_directory + "/fluid.pvd", comm)
+    , checkpoint_parameters_(parse_checkpoint_parameters(scene.prm()))
+    , checkpoints_(scene.parameters().output_directory, checkpoint_parameters_, comm)
+    , time_origin_(scene.parameters().start_time)
   {
     auto &prm = scene.prm();
     fluid_parameters_.parse_parameters(prm);
@@ -242,6 +259,10 @@ namespace valsalva
                 steps_taken_ > 0 ? double(total_linear_iterations_) / steps_taken_ : 0.0);
     summary.set("robust_preconditioner_fallbacks", static_cast<long long>(solver_->robust_fallbacks()));
     summary.set("final_time", solver_->time());
+    if (!restarted_from_.empty())
+      summary.set("restarted_from", restarted_from_);
+    if (!checkpoints_.latest().empty())
+      summary.set("latest_checkpoint", checkpoints_.latest());
     summary.set("wall_time", wall_time_);
     io::JsonObject phases;
     for (const auto &[phase, seconds] : timer_.get_summary_data(TimerOutput::total_wall_time))
@@ -280,7 +301,160 @@ namespace valsalva
   }
 
   template <int dim>
-  std::string FluidSimulation<dim>::run()
+  double FluidSimulation<dim>::step_time(const unsigned int step) const
+  {
+    return time_origin_ + (step - time_origin_step_) * scene_parameters_.time_step;
+  }
+
+  template <int dim>
+  typename FluidSimulation<dim>::StepSnapshot FluidSimulation<dim>::take_snapshot(const unsigned int step) const
+  {
+    StepSnapshot s;
+    s.valid = true;
+    s.step  = step;
+    s.fluid = solver_->history();
+    if (immersed_)
+      s.parts = immersed_->snapshot();
+    if (circulation_)
+      circulation_->save(s.circulation);
+    s.steps_taken       = steps_taken_;
+    s.linear_iterations = total_linear_iterations_;
+    s.n_coefficients    = times_.size();
+    return s;
+  }
+
+  template <int dim>
+  void FluidSimulation<dim>::restore_snapshot(const StepSnapshot &s)
+  {
+    solver_->restore(s.fluid);
+    if (immersed_)
+      immersed_->restore(s.parts);
+    if (circulation_)
+      circulation_->load(s.circulation);
+    steps_taken_             = s.steps_taken;
+    total_linear_iterations_ = s.linear_iterations;
+    times_.resize(s.n_coefficients);
+    drag_.resize(s.n_coefficients);
+    lift_.resize(s.n_coefficients);
+  }
+
+  template <int dim>
+  std::string FluidSimulation<dim>::write_checkpoint(const unsigned int step, const double wall_seconds)
+  {
+    TimerOutput::Scope t(timer_, "checkpoint");
+    const std::string  folder = checkpoints_.begin(step, wall_seconds);
+    solver_->save(io::CheckpointStore::mesh_file(folder));
+    io::CheckpointStore::kill_point(step);
+
+    io::StateArchive archive;
+    archive.set_text("scene/file", scene_.filename());
+    archive.set_text("scene/effects", join(std::vector<std::string>(scene_parameters_.effects.begin(),
+                                                                   scene_parameters_.effects.end()), ", "));
+    archive.set("scene/dimension", dim);
+    archive.set("scene/start time", scene_parameters_.start_time);
+    archive.set("scene/ranks", Utilities::MPI::n_mpi_processes(comm_));
+    archive.set("fluid/velocity degree", fluid_parameters_.velocity_degree);
+    archive.set("run/step", step);
+    archive.set("run/time origin step", time_origin_step_);
+    archive.set("run/time origin", time_origin_);
+    archive.set("run/steps taken", steps_taken_);
+    archive.set("run/linear iterations", total_linear_iterations_);
+    archive.set("run/cfl warning given", cfl_warning_given_ ? 1.0 : 0.0);
+    archive.set("run/coefficients/time", times_);
+    archive.set("run/coefficients/drag", drag_);
+    archive.set("run/coefficients/lift", lift_);
+    const auto history = solver_->history();
+    archive.set("fluid/time", history.time);
+    archive.set("fluid/dt", history.dt);
+    archive.set("fluid/history steps", history.history_steps);
+    archive.set("fluid/fingerprint", solver_->fingerprint());
+    archive.set("fluid/cells", triangulation_.n_global_active_cells());
+    fluid_record_.save(archive, "fluid/pvd");
+    if (circulation_)
+      circulation_->save(archive);
+    if (immersed_)
+      immersed_->save(archive);
+    if (Utilities::MPI::this_mpi_process(comm_) == 0)
+      archive.write(io::CheckpointStore::state_file(folder));
+    return checkpoints_.commit(step);
+  }
+
+  template <int dim>
+  void FluidSimulation<dim>::check_compatible(const io::StateArchive &archive, const std::string &folder) const
+  {
+    const std::string effects = join(std::vector<std::string>(scene_parameters_.effects.begin(),
+                                                              scene_parameters_.effects.end()), ", ");
+    auto mismatch = [&](const std::string &what, const std::string &theirs, const std::string &ours) {
+      return ExcSceneError("The checkpoint <" + folder + "> cannot continue this scene: its " + what + " is " + theirs +
+                           ", this scene's is " + ours + ". Restart with the scene of the interrupted run (" +
+                           archive.text("scene/file") + "), changing only what does not alter the state "
+                           "(End time, output intervals, checkpoints).");
+    };
+    AssertThrow(archive.text("scene/effects") == effects, mismatch("Scene/Effects", archive.text("scene/effects"), effects));
+    AssertThrow(archive.get_count("scene/dimension") == dim,
+                mismatch("Scene/Dimension", std::to_string(archive.get_count("scene/dimension")), std::to_string(dim)));
+    AssertThrow(archive.get_count("fluid/velocity degree") == fluid_parameters_.velocity_degree,
+                mismatch("Fluid/Velocity degree", std::to_string(archive.get_count("fluid/velocity degree")),
+                         std::to_string(fluid_parameters_.velocity_degree)));
+    AssertThrow(archive.get_scalar("scene/start time") == scene_parameters_.start_time,
+                mismatch("Time stepping/Start time", Utilities::to_string(archive.get_scalar("scene/start time")),
+                         Utilities::to_string(scene_parameters_.start_time)));
+  }
+
+  template <int dim>
+  unsigned int FluidSimulation<dim>::resume(const std::string &folder)
+  {
+    TimerOutput::Scope t(timer_, "checkpoint");
+    const auto         archive = io::StateArchive::read(io::CheckpointStore::state_file(folder));
+    check_compatible(archive, folder);
+    // deal.II loads a refined mesh onto its coarse mesh only.
+    triangulation_.clear();
+    MeshParameters coarse     = mesh_parameters_;
+    coarse.global_refinements = 0;
+    create_mesh(triangulation_, coarse);
+    typename fluid::NavierStokes<dim>::History history;
+    history.time          = archive.get_scalar("fluid/time");
+    history.dt            = archive.get_scalar("fluid/dt");
+    history.history_steps = archive.get_count("fluid/history steps");
+    const unsigned int step = archive.get_count("run/step");
+    time_origin_step_       = archive.get_count("run/time origin step");
+    time_origin_            = archive.get_scalar("run/time origin");
+    if (history.dt != scene_parameters_.time_step)
+      {
+        // A new time step (after a stability-guard stop, say): BDF2's history was taken with the
+        // old one, so the next step is BDF1, and step times count from the checkpoint.
+        log_ << "Time step changed from " << history.dt << " s (checkpoint) to " << scene_parameters_.time_step
+             << " s: the first step after the restart is BDF1." << std::endl;
+        history.history_steps = 0;
+        time_origin_step_     = step;
+        time_origin_          = history.time;
+      }
+    solver_->load(io::CheckpointStore::mesh_file(folder), history);
+    const auto expected = archive.get("fluid/fingerprint"), found = solver_->fingerprint();
+    for (unsigned int i = 0; i < found.size() && i < expected.size(); ++i)
+      AssertThrow(std::abs(found[i] - expected[i]) <= 1e-10 * std::max(std::abs(expected[i]), 1e-300),
+                  ExcSceneError("The checkpoint <" + folder + "> is corrupt: the fluid fields read from " +
+                                io::CheckpointStore::mesh_file(folder) + " do not match the norms recorded in its "
+                                "state.txt. Restart from an earlier checkpoint."));
+    if (circulation_)
+      circulation_->load(archive);
+    if (immersed_)
+      immersed_->load(archive);
+    fluid_record_.load(archive, "fluid/pvd");
+    steps_taken_             = archive.get_count("run/steps taken");
+    total_linear_iterations_ = archive.get_count("run/linear iterations");
+    cfl_warning_given_       = archive.get_scalar("run/cfl warning given") != 0;
+    times_                   = archive.get("run/coefficients/time");
+    drag_                    = archive.get("run/coefficients/drag");
+    lift_                    = archive.get("run/coefficients/lift");
+    if (!times_.empty())
+      last_coefficients_ = {drag_.back(), lift_.back(), last_coefficients_.size() == 3 ? last_coefficients_[2] : 0.0};
+    checkpoints_.set_latest(folder);
+    return step;
+  }
+
+  template <int dim>
+  std::string FluidSimulation<dim>::run(const std::string &restart)
   {
     const auto start = std::chrono::steady_clock::now();
     auto       elapsed = [&]() {
@@ -300,21 +474,40 @@ namespace valsalva
     if (immersed_)
       for (const auto &c : immersed_->column_names())
         columns.push_back(c);
-    io::TimeSeriesWriter series(directory + "/timeseries.csv", columns, comm_);
+
+    const std::string restart_argument = restart.empty() ? checkpoint_parameters_.restart_from : restart;
+    AssertThrow(restart_argument.empty() || !scene_parameters_.steady,
+                ExcInvalidEntry("Checkpoints/Restart from (or --restart)", restart_argument,
+                                "a steady scene has no time steps to continue (Time stepping/Mode = steady)"));
+    std::unique_ptr<io::TimeSeriesWriter> series;
+    StepSnapshot                          last_good; // the start of the current step
+    unsigned int                          current_step = 0;
 
     try
       {
-        {
-          TimerOutput::Scope t(timer_, "setup");
-          solver_->set_initial_condition(scene_parameters_.start_time);
-          refine_initial_regions();
-          if (immersed_)
-            {
-              immersed_->start();
-              refine_initial_band();
-            }
-          solver_->set_initial_condition(scene_parameters_.start_time);
-        }
+        unsigned int first_step = 1;
+        if (!restart_argument.empty())
+          {
+            restarted_from_           = io::CheckpointStore::resolve(restart_argument);
+            const unsigned int step   = resume(restarted_from_);
+            first_step                = step + 1;
+            series = std::make_unique<io::TimeSeriesWriter>(directory + "/timeseries.csv", columns, comm_, step);
+            log_ << "Restarted from " << restarted_from_ << ": step " << step << ", t = "
+                 << describe_time(solver_->time()) << std::endl;
+          }
+        else
+          {
+            series = std::make_unique<io::TimeSeriesWriter>(directory + "/timeseries.csv", columns, comm_);
+            TimerOutput::Scope t(timer_, "setup");
+            solver_->set_initial_condition(scene_parameters_.start_time);
+            refine_initial_regions();
+            if (immersed_)
+              {
+                immersed_->start();
+                refine_initial_band();
+              }
+            solver_->set_initial_condition(scene_parameters_.start_time);
+          }
         log_ << "Fluid: " << triangulation_.n_global_active_cells() << " cells, "
              << solver_->dof_handler().n_dofs() << " DoFs (" << solver_->n_velocity_dofs() << " velocity + "
              << solver_->n_pressure_dofs() << " pressure) on " << Utilities::MPI::n_mpi_processes(comm_)
@@ -355,7 +548,7 @@ namespace valsalva
               const auto values = immersed_->column_values();
               row.insert(row.end(), values.begin(), values.end());
             }
-          series.write_row(row);
+          series->write_row(row);
           if (diagnostics_parameters_.cylinder_benchmark)
             {
               last_coefficients_.assign(measured.end() - 3, measured.end());
@@ -390,21 +583,32 @@ namespace valsalva
           {
             const double dt      = scene_parameters_.time_step;
             const double t_end   = scene_parameters_.end_time;
-            const auto   n_steps = static_cast<unsigned int>(
-              std::ceil((t_end - scene_parameters_.start_time) / dt - 1e-9));
+            const auto   n_steps = time_origin_step_ + static_cast<unsigned int>(
+                                                       std::ceil((t_end - time_origin_) / dt - 1e-9));
+            AssertThrow(first_step <= n_steps,
+                        ExcInvalidEntry("Time stepping/End time", Utilities::to_string(t_end),
+                                        "the checkpoint is at step " + std::to_string(first_step - 1) + " (t = " +
+                                          describe_time(solver_->time()) + "), already at the end: raise End time "
+                                          "to continue the run"));
             solver_->set_time_step(dt);
-            if (circulation_)
-              circulation_->start(scene_parameters_.start_time);
-            record_step(0, 0, 0.0);
-            write_fields(0);
-            const double loop_start = elapsed();
-            for (unsigned int step = 1; step <= n_steps; ++step)
+            if (first_step == 1)
               {
+                if (circulation_)
+                  circulation_->start(scene_parameters_.start_time);
+                record_step(0, 0, 0.0);
+                write_fields(0);
+              }
+            const bool   checkpoints_on = checkpoint_parameters_.interval_steps > 0 || checkpoint_parameters_.interval_minutes > 0;
+            const double loop_start     = elapsed();
+            for (unsigned int step = first_step; step <= n_steps; ++step)
+              {
+                current_step = step;
+                last_good    = take_snapshot(step - 1);
                 const double          step_start = elapsed();
                 fluid::LinearSolveInfo info;
                 {
                   TimerOutput::Scope t(timer_, "fluid solve");
-                  impose_circulation_pressures(scene_parameters_.start_time + step * dt, dt);
+                  impose_circulation_pressures(step_time(step), dt);
                 }
                 // The explicit IBFE step: forces at the half step before, positions after the fluid.
                 std::unique_ptr<fluid::BlockVector> old_solution;
@@ -415,7 +619,7 @@ namespace valsalva
                   }
                 {
                   TimerOutput::Scope t(timer_, "fluid solve");
-                  info = solver_->advance(scene_parameters_.start_time + step * dt);
+                  info = solver_->advance(step_time(step));
                 }
                 if (immersed_)
                   immersed_->after_fluid_step(*old_solution, dt, step);
@@ -432,10 +636,14 @@ namespace valsalva
                 if (last || (scene_parameters_.field_output_interval > 0 &&
                              step % scene_parameters_.field_output_interval == 0))
                   write_fields(step);
+                // From here on the mesh may change: a failure can no longer be undone in memory.
+                last_good.valid        = false;
                 const bool refine_fluid = refinement_parameters_.enabled && step % refinement_parameters_.interval == 0;
                 const bool refine_band  = immersed_ && immersed_->parameters().band_level > 0 &&
                                          step % immersed_->parameters().band_interval == 0;
-                if (!last && (refine_fluid || refine_band))
+                // A run that ends with a checkpoint refines after its last step too, so that the
+                // checkpoint is the state a longer run has after this step.
+                if ((!last || checkpoints_on) && (refine_fluid || refine_band))
                   {
                     TimerOutput::Scope t(timer_, "refinement");
                     bool flagged = refine_fluid && fluid::mark_cells(*solver_, refinement_parameters_, triangulation_);
@@ -448,9 +656,16 @@ namespace valsalva
                           immersed_->fluid_mesh_changed();
                       }
                   }
+                // The last step's checkpoint lets a later run continue to a later End time.
+                if (last ? checkpoints_on : checkpoints_.due(step, elapsed()))
+                  {
+                    const std::string folder = write_checkpoint(step, elapsed());
+                    if (!last)
+                      resume(folder);
+                  }
                 if (step % scene_parameters_.progress_interval == 0 || last)
                   {
-                    const double per_step = (elapsed() - loop_start) / step;
+                    const double per_step = (elapsed() - loop_start) / (step - first_step + 1);
                     std::ostringstream line;
                     line << "step " << step << "/" << n_steps << "  t = " << std::setprecision(6)
                          << solver_->time() << " s  linear its " << info.iterations << "  max|u| "
@@ -465,14 +680,43 @@ namespace valsalva
       {
         std::ostringstream message;
         e.print_info(message);
+        std::string text = message.str();
+        text.erase(0, text.find_first_not_of(" \n"));
+        while (!text.empty() && text.back() == '\n')
+          text.pop_back();
+        if (current_step > 0)
+          {
+            std::ostringstream where;
+            where << "\nThe run stopped in step " << current_step << " (t = "
+                  << describe_time(step_time(current_step)) << ").";
+            // The last good state: the start of the failed step, unless the mesh had changed.
+            if (last_good.valid && !checkpoints_.has(last_good.step))
+              try
+                {
+                  restore_snapshot(last_good);
+                  write_checkpoint(last_good.step, elapsed());
+                }
+              catch (ExceptionBase &)
+                {
+                  where << " Writing a checkpoint of the last good step failed too.";
+                }
+            if (!checkpoints_.latest().empty())
+              where << " The last good state is the checkpoint " << checkpoints_.latest()
+                    << "; after fixing the cause, continue with: valsalva --restart " << checkpoints_.latest() << " "
+                    << scene_.filename();
+            else
+              where << " No checkpoint was written before.";
+            text += where.str();
+          }
         wall_time_ = elapsed();
-        write_summary("failed", message.str());
-        throw;
+        write_summary("failed", text);
+        AssertThrow(false, ExcSceneError(text));
       }
     wall_time_ = elapsed();
     write_summary("completed", "");
-    log_ << "Results in " << directory << "/ (fluid.pvd, timeseries.csv, summary.json); wall time "
-         << io::format_duration(wall_time_) << std::endl;
+    log_ << "Results in " << directory << "/ (fluid.pvd, timeseries.csv, summary.json"
+         << (checkpoints_.latest().empty() ? "" : ", checkpoints/") << "); wall time " << io::format_duration(wall_time_)
+         << std::endl;
     return directory + "/summary.json";
   }
 

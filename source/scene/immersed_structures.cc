@@ -483,6 +483,115 @@ namespace valsalva
     return result;
   }
 
+  namespace
+  {
+    /// The values of a part's FE vector cell by cell, in the order of its (replicated) mesh:
+    /// a layout that does not depend on how many ranks share the DoFs.
+    template <int dim>
+    std::vector<double> values_by_cell(const structure::Part<dim> &part, const Vector &v)
+    {
+      // Import into all entries from a vector without ghosts (Epetra imports from a one-to-one map).
+      Vector owned = part.make_vector();
+      owned        = v;
+      Vector all(part.locally_owned_dofs(), complete_index_set(part.n_dofs()), part.comm());
+      all = owned;
+      std::vector<double>                  values;
+      std::vector<types::global_dof_index> dofs(part.fe().n_dofs_per_cell());
+      for (const auto &cell : part.dof_handler().active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          for (const auto i : dofs)
+            values.push_back(all(i));
+        }
+      return values;
+    }
+
+    template <int dim>
+    Vector vector_from_cells(const structure::Part<dim> &part, const std::vector<double> &values, const std::string &key)
+    {
+      const unsigned int per_cell = part.fe().n_dofs_per_cell();
+      AssertThrow(values.size() == part.triangulation().n_active_cells() * per_cell,
+                  ExcSceneError("The checkpoint's <" + key + "> has " + std::to_string(values.size()) +
+                                " values, but the part's mesh needs " +
+                                std::to_string(part.triangulation().n_active_cells() * per_cell) +
+                                ": the part's mesh or element differs from the interrupted run's."));
+      Vector                               owned = part.make_vector();
+      std::vector<types::global_dof_index> dofs(per_cell);
+      std::size_t                          k = 0;
+      for (const auto &cell : part.dof_handler().active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          for (const auto i : dofs)
+            {
+              if (part.locally_owned_dofs().is_element(i))
+                owned(i) = values[k];
+              ++k;
+            }
+        }
+      owned.compress(VectorOperation::insert);
+      return owned;
+    }
+  } // namespace
+
+  template <int dim>
+  void ImmersedStructures<dim>::save(io::StateArchive &archive) const
+  {
+    archive.set("coupling/base level", base_level_);
+    for (const auto &p : parts_)
+      {
+        const std::string key = "part " + p->part->name();
+        archive.set(key + "/displacement", values_by_cell(*p->part, p->part->displacement()));
+        archive.set(key + "/velocity", values_by_cell(*p->part, p->part->velocity()));
+        p->record->save(archive, key + "/pvd");
+      }
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::load(const io::StateArchive &archive)
+  {
+    base_level_ = archive.get_count("coupling/base level");
+    fluid_mesh_changed();
+    for (auto &p : parts_)
+      {
+        const std::string key = "part " + p->part->name();
+        AssertThrow(archive.has(key + "/displacement"),
+                    ExcSceneError("The checkpoint has no part <" + p->part->name() +
+                                  ">: the scene's parts differ from the interrupted run's."));
+        p->part->set_displacement(vector_from_cells(*p->part, archive.get(key + "/displacement"), key + "/displacement"));
+        p->part->set_velocity(vector_from_cells(*p->part, archive.get(key + "/velocity"), key + "/velocity"));
+        p->record->load(archive, key + "/pvd");
+        p->coupling->move_points(p->part->displacement());
+        measure(*p);
+      }
+  }
+
+  template <int dim>
+  typename ImmersedStructures<dim>::Snapshot ImmersedStructures<dim>::snapshot() const
+  {
+    Snapshot s;
+    for (const auto &p : parts_)
+      {
+        s.displacements.push_back(p->part->displacement());
+        s.velocities.push_back(p->part->velocity());
+      }
+    return s;
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::restore(const Snapshot &snapshot)
+  {
+    for (unsigned int i = 0; i < parts_.size(); ++i)
+      {
+        auto &part = *parts_[i]->part;
+        Vector d = part.make_vector(), U = part.make_vector();
+        d        = snapshot.displacements[i];
+        U        = snapshot.velocities[i];
+        part.set_displacement(d);
+        part.set_velocity(U);
+        measure(*parts_[i]);
+      }
+  }
+
   template class ImmersedStructures<2>;
   template class ImmersedStructures<3>;
 } // namespace valsalva

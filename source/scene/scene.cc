@@ -5,6 +5,7 @@
 #include <valsalva/fluid/boundary_conditions.h>
 #include <valsalva/base/mesh.h>
 #include <valsalva/fluid/navier_stokes.h>
+#include <valsalva/io/checkpoints.h>
 #include <valsalva/scene/fluid_diagnostics.h>
 #include <valsalva/scene/immersed_structures.h>
 #include <valsalva/scene/scene.h>
@@ -138,6 +139,7 @@ namespace valsalva
     fluid::RefinementParameters<2>::declare_parameters(prm);
     DiagnosticsParameters<2>::declare_parameters(prm);
     circulation::CirculationParameters::declare_parameters(prm, keys.circulation_ids);
+    io::CheckpointParameters::declare_parameters(prm);
     structure::StructureParameters::declare_parameters(prm, keys.structure);
     std::vector<std::string> part_names;
     for (const auto &[name, part] : keys.structure)

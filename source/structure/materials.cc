@@ -33,9 +33,8 @@ namespace valsalva::structure
   void MaterialParameters::parse_parameters(ParameterHandler &prm, const std::string &path)
   {
     law           = prm.get("Law");
-    shear_modulus = prm.get_double("Shear modulus c") * units::kPa;
-    if (law == "neo-Hookean")
-      check_positive(path + "/Shear modulus c", shear_modulus);
+    shear_modulus = (law == "neo-Hookean" ? get_positive(prm, "Shear modulus c", path) : prm.get_double("Shear modulus c")) *
+                    units::kPa;
     parameter_sets = split_and_trim(prm.get("Parameter set"), ',');
     AssertThrow(!parameter_sets.empty(), ExcInvalidEntry(path + "/Parameter set", "", "name a set: fresh, fixed 0 mmHg, fixed 4 mmHg or custom"));
     for (const auto &set : parameter_sets)
@@ -45,20 +44,13 @@ namespace valsalva::structure
                     ExcInvalidEntry(path + "/Parameter set", prm.get("Parameter set"),
                                     "'" + set + "' is not a set; valid: " + join(names, ", ") + ", custom"));
       }
-    custom.c1            = prm.get_double("c1") * units::kPa;
-    custom.k1            = prm.get_double("k1") * units::kPa;
-    custom.k2            = prm.get_double("k2");
-    custom.sigma_degrees = prm.get_double("Fibre angle deviation");
-    if (law == "Driessen")
-      {
-        check_positive(path + "/c1", custom.c1);
-        check_positive(path + "/k1", custom.k1, true);
-        check_positive(path + "/k2", custom.k2);
-        check_positive(path + "/Fibre angle deviation", custom.sigma_degrees);
-      }
+    const bool driessen  = law == "Driessen";
+    custom.c1            = (driessen ? get_positive(prm, "c1", path) : prm.get_double("c1")) * units::kPa;
+    custom.k1            = (driessen ? get_positive(prm, "k1", path, true) : prm.get_double("k1")) * units::kPa;
+    custom.k2            = driessen ? get_positive(prm, "k2", path) : prm.get_double("k2");
+    custom.sigma_degrees = driessen ? get_positive(prm, "Fibre angle deviation", path) : prm.get_double("Fibre angle deviation");
     subtraction = parse_matrix_subtraction(path + "/Matrix subtraction", prm.get("Matrix subtraction"));
-    beta        = prm.get_double("Volumetric penalty beta") * units::kPa;
-    check_positive(path + "/Volumetric penalty beta", beta, true);
+    beta        = get_positive(prm, "Volumetric penalty beta", path, true) * units::kPa;
   }
 
   Material Material::build(const MaterialParameters &p, const std::string &set)

@@ -44,10 +44,8 @@ namespace valsalva::structure
     conditions.clear();
     report_ids = parse_boundary_ids(path + "/Report boundary ids", prm.get("Report boundary ids"));
     prm.enter_subsection("Tether");
-    tether_stiffness = prm.get_double("Stiffness") * units::kPa;
-    tether_damping   = prm.get_double("Damping") * units::kPa;
-    check_positive(path + "/Tether/Stiffness", tether_stiffness, true);
-    check_positive(path + "/Tether/Damping", tether_damping, true);
+    tether_stiffness = get_positive(prm, "Stiffness", path + "/Tether", true) * units::kPa;
+    tether_damping   = get_positive(prm, "Damping", path + "/Tether", true) * units::kPa;
     prm.leave_subsection();
     for (const auto id : parse_boundary_ids(path + "/Boundary ids", prm.get("Boundary ids")))
       {

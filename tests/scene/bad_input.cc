@@ -7,39 +7,7 @@ using namespace valsalva::testing;
 
 namespace
 {
-  const std::string good_scene = R"(
-subsection Scene
-  set Output directory = bad_input_output
-end
-subsection Time stepping
-  set Time step = 0.1
-  set End time  = 0.2
-end
-subsection Fluid
-  set Viscosity = 1
-  subsection Mesh
-    set Generator           = hyper_rectangle
-    set Generator arguments = 0, 0 : 1, 1 : true
-  end
-  subsection Boundary conditions
-    set Boundary ids = 0, 1, 2, 3
-    subsection Boundary 0
-      set Type     = velocity
-      set Velocity = y*(1-y); 0
-    end
-    subsection Boundary 1
-      set Type = do-nothing
-    end
-    subsection Boundary 2
-      set Type = no-slip
-    end
-    subsection Boundary 3
-      set Type = no-slip
-    end
-  end
-end
-)";
-
+  const std::string good_scene = small_channel_scene;
 } // namespace
 
 int main(int argc, char **argv)

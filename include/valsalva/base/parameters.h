@@ -36,4 +36,9 @@ namespace valsalva
 
   /// Throws ExcInvalidEntry unless value > 0 (or >= 0 if @p allow_zero).
   void check_positive(const std::string &entry, const double value, const bool allow_zero = false);
+
+  /// The entry @p name of the current subsection, checked > 0 (or >= 0) in the user's units,
+  /// so that an error shows the value as written; @p path is the subsection path for messages.
+  double get_positive(dealii::ParameterHandler &prm, const std::string &name, const std::string &path,
+                      const bool allow_zero = false);
 } // namespace valsalva

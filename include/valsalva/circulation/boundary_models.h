@@ -42,6 +42,10 @@ namespace valsalva::circulation
     virtual unsigned int pressure_index() const = 0;
     virtual unsigned int flow_index() const     = 0;
 
+    /// The model's state after the last accepted step, as numbers (checkpoints), and back.
+    virtual std::vector<double> state() const                           = 0;
+    virtual void                set_state(const std::vector<double> &s) = 0;
+
   protected:
     /// 0 -> 1 over the ramp time (smooth, 1/2 (1 - cos)): scales the imposed pressure so that
     /// a run can start from rest without a pressure shock.
@@ -66,6 +70,8 @@ namespace valsalva::circulation
     std::vector<double>      quantity_values() const override;
     unsigned int             pressure_index() const override { return 1; }
     unsigned int             flow_index() const override { return 2; }
+    std::vector<double>      state() const override { return {flux_, source_pressure_, imposed_pressure_}; }
+    void                     set_state(const std::vector<double> &s) override;
 
   private:
     std::unique_ptr<Waveform> waveform_;
@@ -85,6 +91,8 @@ namespace valsalva::circulation
     std::vector<double>      quantity_values() const override;
     unsigned int             pressure_index() const override { return 0; }
     unsigned int             flow_index() const override { return 2; }
+    std::vector<double>      state() const override { return {flux_, imposed_pressure_, windkessel_.pressure()}; }
+    void                     set_state(const std::vector<double> &s) override;
 
   private:
     ThreeElementWindkessel windkessel_;

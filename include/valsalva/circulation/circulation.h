@@ -24,6 +24,7 @@
 #include <valsalva/circulation/boundary_models.h>
 #include <valsalva/circulation/waveform.h>
 #include <valsalva/io/output_files.h>
+#include <valsalva/io/state_archive.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
@@ -76,6 +77,9 @@ namespace valsalva::circulation
     /// @p outlet names its forward volume the stroke volume, its pressure range systolic and
     /// diastolic.
     std::vector<io::JsonObject> cycles(const bool include_partial, const bool outlet) const;
+    /// Everything above as numbers (checkpoints), and back.
+    std::vector<double> state() const;
+    void                set_state(const std::vector<double> &s);
 
   private:
     struct Cycle
@@ -109,6 +113,10 @@ namespace valsalva::circulation
     std::vector<double>      column_values() const;
     /// Per-cycle hemodynamics of every boundary, for summary.json.
     io::JsonObject summary() const;
+
+    /// The models' states and cycle statistics, for a checkpoint (and back).
+    void save(io::StateArchive &archive) const;
+    void load(const io::StateArchive &archive);
 
   private:
     CirculationParameters                                            parameters_;

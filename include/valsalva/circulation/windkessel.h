@@ -36,6 +36,7 @@ namespace valsalva::circulation
     PressureLaw outlet_pressure_law(const double dt, const double flow_old) const;
 
     double pressure() const { return pressure_; } ///< P_wk
+    void   set_pressure(const double p) { pressure_ = p; } ///< a restarted run's state
     double outlet_pressure(const double flow) const { return pressure_ + characteristic_resistance_ * flow; }
     double characteristic_resistance() const { return characteristic_resistance_; }
 

@@ -96,6 +96,26 @@ namespace valsalva::fluid
     /// Refines/coarsens where the caller set flags on the triangulation, transferring the solution.
     void execute_refinement();
 
+    /// The time-dependent state on the current mesh: what a roll-back to the start of a step needs.
+    struct History
+    {
+      BlockVector  solution, old_solution, older_solution; ///< ghosted
+      double       time = 0, dt = 0;
+      unsigned int history_steps = 0;
+    };
+    History history() const;
+    /// Puts back a state taken with history() on the same mesh.
+    void restore(const History &history);
+    /// Writes the mesh and the three solutions to @p filename (collective; deal.II adds
+    /// _fixed.data and .info files next to it).
+    void save(const std::string &filename) const;
+    /// Reads what save() wrote, on any number of ranks. The triangulation must hold only its
+    /// coarse mesh; the DoFs are set up again. Time, dt and history come from @p history
+    /// (its vectors are ignored).
+    void load(const std::string &filename, const History &history);
+    /// l2 norms of u^n, u^{n-1}, u^{n-2}: a fingerprint that a checkpoint stores to check what it reads.
+    std::vector<double> fingerprint() const;
+
     /// An extra momentum right-hand side (dyn, in the velocity test space) added at each solve;
     /// this is where other effects (the immersed coupling) push on the fluid.
     dealii::TrilinosWrappers::MPI::Vector &external_force();

@@ -4,6 +4,8 @@
  * a CSV time series flushed after every row, a ParaView .pvd collection rewritten after every
  * field output, and a small JSON summary. Only rank 0 writes.
  */
+#include <valsalva/io/state_archive.h>
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
@@ -19,6 +21,11 @@ namespace valsalva::io
   {
   public:
     TimeSeriesWriter(const std::string &filename, const std::vector<std::string> &columns, MPI_Comm comm);
+    /// A restarted run's series: the file keeps its header and the rows up to @p last_step
+    /// (column "step"), later rows of the interrupted run are dropped, and new rows follow.
+    /// Throws if the file's columns differ from @p columns.
+    TimeSeriesWriter(const std::string &filename, const std::vector<std::string> &columns, MPI_Comm comm,
+                     const unsigned int last_step);
     void write_row(const std::vector<double> &values);
     const std::vector<std::string> &columns() const { return columns_; }
 
@@ -34,8 +41,13 @@ namespace valsalva::io
   public:
     PvdRecord(const std::string &filename, MPI_Comm comm);
     void add(const double time, const std::string &piece_filename);
+    /// The entries as checkpoint state under @p key, and back (which rewrites the file, so that
+    /// entries written after the checkpoint by an interrupted run disappear).
+    void save(StateArchive &archive, const std::string &key) const;
+    void load(const StateArchive &archive, const std::string &key);
 
   private:
+    void write() const;
     std::string                                 filename_;
     std::vector<std::pair<double, std::string>> entries_;
     bool                                        writer_;

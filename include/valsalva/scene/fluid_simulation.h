@@ -9,7 +9,9 @@
 #include <valsalva/fluid/adaptive_refinement.h>
 #include <valsalva/base/mesh.h>
 #include <valsalva/fluid/navier_stokes.h>
+#include <valsalva/io/checkpoints.h>
 #include <valsalva/io/output_files.h>
+#include <valsalva/io/state_archive.h>
 #include <valsalva/scene/fluid_diagnostics.h>
 #include <valsalva/scene/immersed_structures.h>
 #include <valsalva/scene/scene.h>
@@ -41,9 +43,34 @@ namespace valsalva
 
     BuildReport report() const;
     /// Runs the scene to its end time (or the steady solution); returns the summary path.
-    std::string run();
+    /// With @p restart (a checkpoint or output folder; else Checkpoints/Restart from), the run
+    /// continues from that checkpoint.
+    std::string run(const std::string &restart = "");
 
   private:
+    /// What a failed step needs to be undone: the state at the start of the step.
+    struct StepSnapshot
+    {
+      bool                                              valid = false;
+      unsigned int                                      step  = 0; ///< the last completed step
+      typename fluid::NavierStokes<dim>::History        fluid;
+      typename ImmersedStructures<dim>::Snapshot        parts;
+      io::StateArchive                                  circulation;
+      unsigned int                                      steps_taken = 0, linear_iterations = 0;
+      std::size_t                                       n_coefficients = 0;
+    };
+    double       step_time(const unsigned int step) const;
+    StepSnapshot take_snapshot(const unsigned int step) const;
+    void         restore_snapshot(const StepSnapshot &snapshot);
+    /// Writes the checkpoint of @p step (atomically) and returns its folder.
+    std::string  write_checkpoint(const unsigned int step, const double wall_seconds);
+    /// Replaces the whole state by the checkpoint in @p folder; returns its step. A run also
+    /// does this right after writing a checkpoint, so that a continued run and a restarted
+    /// one compute with the same mesh ordering and search state: bit for bit the same.
+    unsigned int resume(const std::string &folder);
+    /// Throws if the checkpoint was written for a scene this one cannot continue.
+    void         check_compatible(const io::StateArchive &archive, const std::string &folder) const;
+
     void        refine_initial_regions();
     /// Refines the fluid mesh in the band around the parts (coupling), level by level.
     void        refine_initial_band();
@@ -79,5 +106,12 @@ namespace valsalva
     std::vector<double> times_, drag_, lift_;
     std::vector<double> last_coefficients_;
     io::PvdRecord       fluid_record_; ///< fluid.pvd
+    io::CheckpointParameters checkpoint_parameters_;
+    io::CheckpointStore      checkpoints_;
+    std::string              restarted_from_; ///< the checkpoint folder a restarted run began with
+    /// Step times are time_origin_ + (step - time_origin_step_) dt: from the start time, or from
+    /// a checkpoint where the time step was changed.
+    unsigned int time_origin_step_ = 0;
+    double       time_origin_      = 0;
   };
 } // namespace valsalva

@@ -19,6 +19,7 @@
 #include <valsalva/coupling/immersed_coupling.h>
 #include <valsalva/fluid/navier_stokes.h>
 #include <valsalva/io/output_files.h>
+#include <valsalva/io/state_archive.h>
 #include <valsalva/scene/scene.h>
 #include <valsalva/structure/elastic_forces.h>
 #include <valsalva/structure/fibres.h>
@@ -80,6 +81,20 @@ namespace valsalva
     std::vector<double>      column_values() const;
     void                     write_fields(const unsigned int step, const double time);
     std::vector<io::JsonObject> summary() const;
+
+    /// Every part's displacement and velocity (cell by cell, so that any number of ranks can
+    /// read them), the output records and the band's base level, for a checkpoint.
+    void save(io::StateArchive &archive) const;
+    /// Puts back what save() wrote, after the fluid mesh was loaded: the couplings search again.
+    void load(const io::StateArchive &archive);
+
+    /// The parts' state at the start of a step, kept so that a failed step can be undone.
+    struct Snapshot
+    {
+      std::vector<dealii::TrilinosWrappers::MPI::Vector> displacements, velocities;
+    };
+    Snapshot snapshot() const;
+    void     restore(const Snapshot &snapshot);
 
   private:
     struct CoupledPart;

@@ -1,0 +1,161 @@
+#include <valsalva/base/exceptions.h>
+#include <valsalva/base/parameters.h>
+#include <valsalva/io/checkpoints.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <vector>
+
+namespace valsalva::io
+{
+  using namespace dealii;
+  namespace fs = std::filesystem;
+
+  void CheckpointParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoints");
+    prm.declare_entry("Interval (steps)", "0", Patterns::Integer(0),
+                      "Write a checkpoint of the whole state every this many time steps (0: not by steps).");
+    prm.declare_entry("Interval (minutes)", "30", Patterns::Double(0),
+                      "Write a checkpoint every this many minutes of wall time (0: not by time).");
+    prm.declare_entry("Keep", "2", Patterns::Integer(1), "How many of the newest checkpoints to keep.");
+    prm.declare_entry("Restart from", "", Patterns::Anything(),
+                      "Continue the run from a checkpoint: its folder (output/checkpoints/step-NNNNNN), or an "
+                      "output folder (its newest checkpoint). Empty: start at Start time. The command line "
+                      "option --restart DIR does the same.");
+    prm.leave_subsection();
+  }
+
+  void CheckpointParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoints");
+    interval_steps   = prm.get_integer("Interval (steps)");
+    interval_minutes = prm.get_double("Interval (minutes)");
+    keep             = prm.get_integer("Keep");
+    restart_from     = prm.get("Restart from");
+    prm.leave_subsection();
+  }
+
+  CheckpointStore::CheckpointStore(const std::string &output_directory, const CheckpointParameters &parameters,
+                                   MPI_Comm comm)
+    : parameters_(parameters)
+    , directory_(output_directory + "/checkpoints")
+    , comm_(comm)
+    , root_(Utilities::MPI::this_mpi_process(comm) == 0)
+  {}
+
+  std::string CheckpointStore::folder_of(const unsigned int step) const
+  {
+    std::ostringstream name;
+    name << directory_ << "/step-" << std::setw(6) << std::setfill('0') << step;
+    return name.str();
+  }
+
+  bool CheckpointStore::due(const unsigned int step, const double wall_seconds) const
+  {
+    bool due = parameters_.interval_steps > 0 && step % parameters_.interval_steps == 0;
+    if (parameters_.interval_minutes > 0)
+      {
+        // Wall clocks differ between ranks: rank 0's decides.
+        const bool late = root_ && wall_seconds - last_wall_seconds_ >= 60 * parameters_.interval_minutes;
+        due             = Utilities::MPI::broadcast(comm_, late, 0) || due;
+      }
+    return due;
+  }
+
+  std::string CheckpointStore::begin(const unsigned int step, const double wall_seconds)
+  {
+    last_wall_seconds_        = wall_seconds;
+    const std::string partial = folder_of(step) + ".partial";
+    std::string       error;
+    if (root_)
+      {
+        std::error_code code;
+        fs::remove_all(partial, code);
+        fs::create_directories(partial, code);
+        if (code)
+          error = code.message();
+      }
+    error = Utilities::MPI::broadcast(comm_, error, 0);
+    AssertThrow(error.empty(), ExcSceneError("Cannot create the checkpoint folder <" + partial + ">: " + error));
+    return partial + "/";
+  }
+
+  std::string CheckpointStore::commit(const unsigned int step)
+  {
+    MPI_Barrier(comm_); // every rank has written its share
+    const std::string final_name = folder_of(step);
+    std::string       error;
+    if (root_)
+      {
+        std::error_code code;
+        fs::remove_all(final_name, code);
+        fs::rename(final_name + ".partial", final_name, code);
+        if (code)
+          error = code.message();
+        // Keep the newest complete checkpoints; partial folders of killed runs go too.
+        std::vector<fs::path> complete;
+        for (const auto &entry : fs::directory_iterator(directory_, code))
+          {
+            const std::string name = entry.path().filename().string();
+            if (name.rfind("step-", 0) != 0)
+              continue;
+            if (name.size() > 8 && name.substr(name.size() - 8) == ".partial")
+              fs::remove_all(entry.path(), code);
+            else
+              complete.push_back(entry.path());
+          }
+        std::sort(complete.begin(), complete.end());
+        for (std::size_t i = 0; i + parameters_.keep < complete.size(); ++i)
+          fs::remove_all(complete[i], code);
+      }
+    error = Utilities::MPI::broadcast(comm_, error, 0);
+    AssertThrow(error.empty(), ExcSceneError("Cannot complete the checkpoint <" + final_name + ">: " + error));
+    MPI_Barrier(comm_);
+    latest_ = final_name;
+    return final_name;
+  }
+
+  bool CheckpointStore::has(const unsigned int step) const
+  {
+    return fs::exists(state_file(folder_of(step)));
+  }
+
+  std::string CheckpointStore::resolve(const std::string &argument)
+  {
+    const std::string hint = "give a checkpoint folder (output/checkpoints/step-NNNNNN, with state.txt) or an "
+                             "output folder whose checkpoints/ holds one";
+    std::string folder = argument;
+    while (folder.size() > 1 && folder.back() == '/')
+      folder.pop_back();
+    if (fs::exists(state_file(folder)))
+      return folder;
+    AssertThrow(fs::is_directory(folder),
+                ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, "the folder does not exist; " + hint));
+    std::vector<std::string> complete;
+    std::error_code          code;
+    if (fs::is_directory(folder + "/checkpoints"))
+      for (const auto &entry : fs::directory_iterator(folder + "/checkpoints", code))
+        {
+          const std::string name = entry.path().filename().string();
+          if (name.rfind("step-", 0) == 0 && name.find(".partial") == std::string::npos &&
+              fs::exists(state_file(entry.path().string())))
+            complete.push_back(entry.path().string());
+        }
+    AssertThrow(!complete.empty(),
+                ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument,
+                                "it holds no complete checkpoint; " + hint));
+    return *std::max_element(complete.begin(), complete.end());
+  }
+
+  void CheckpointStore::kill_point(const unsigned int step)
+  {
+    if (const char *value = std::getenv("VALSALVA_KILL_WHILE_CHECKPOINTING"))
+      if (std::atoi(value) == static_cast<int>(step))
+        std::raise(SIGKILL);
+  }
+} // namespace valsalva::io

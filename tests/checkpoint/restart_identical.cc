@@ -1,0 +1,120 @@
+// A run of 2N steps and a run of N steps plus a restart to 2N give identical results.
+// Expected values come from what a restart must be, not from a recorded run:
+//  - same number of ranks: bit for bit. Every number of the time series (all columns but the
+//    wall time) and of the final checkpoint's state (parts' positions and velocities, the
+//    circulation states, the fluid fields' norms, all with 17 digits) must be equal, and the
+//    restarted series must hold each step 0..2N exactly once.
+//  - other number of ranks (the 2-rank variant: a 1-rank checkpoint continued on 2 ranks, and a
+//    2-rank checkpoint continued on 1): to the solver's tolerance. The linear solves stop at a
+//    relative residual of 1e-8, and a different partition sums in another order, so the
+//    kinetic energy must agree to 1e-6 and the walls' largest displacement (a small difference
+//    of positions) to 1e-5, relative.
+// The scene (checkpoint_scene.h) has a refined mesh, immersed tethered parts and circulation
+// models; N = 3 steps of 0.25 ms, with a checkpoint every 3 steps: the checkpoint step is also a
+// refinement step, and the last step of the short run refines too.
+#include "checkpoint_scene.h"
+
+using namespace valsalva::testing;
+
+namespace
+{
+  /// Runs a scene on the ranks of @p comm only (rank 0 of MPI_COMM_WORLD writes the file).
+  int run_on(const MPI_Comm comm, const std::string &prm_text, const std::string &file_name,
+             const std::vector<std::string> &options)
+  {
+    std::ofstream(file_name) << prm_text;
+    std::vector<std::string> arguments = options;
+    arguments.push_back(file_name);
+    std::ostringstream log, errors;
+    const int          status = valsalva::run_arguments(arguments, log, errors, comm);
+    if (status != 0)
+      std::cerr << errors.str() << std::endl;
+    return status;
+  }
+
+  /// The timestep attributes of a .pvd file, in order.
+  std::vector<std::string> pvd_times(const std::string &file_name)
+  {
+    const std::string        text = read_file(file_name);
+    const std::regex         timestep("timestep=\"([^\"]*)\"");
+    std::vector<std::string> times;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), timestep); it != std::sregex_iterator(); ++it)
+      times.push_back((*it)[1]);
+    return times;
+  }
+
+  double relative_difference(const double a, const double b)
+  {
+    return std::abs(a - b) / std::max(std::abs(a), std::abs(b));
+  }
+
+  void compare_to_tolerance(const std::string &what, const std::string &series, const std::string &reference)
+  {
+    auto c = read_csv_columns(series), r = read_csv_columns(reference);
+    out() << what << ": steps " << c["step"].front() << ".." << c["step"].back() << std::endl;
+    out() << "  kinetic energy at step 6 within 1e-6: "
+          << yes_no(relative_difference(c["kinetic_energy"].back(), r["kinetic_energy"].back()) < 1e-6) << std::endl;
+    out() << "  walls' largest displacement within 1e-5: "
+          << yes_no(relative_difference(c["lower_max_displacement"].back(), r["lower_max_displacement"].back()) < 1e-5 &&
+                    relative_difference(c["upper_max_displacement"].back(), r["upper_max_displacement"].back()) < 1e-5)
+          << std::endl;
+    out() << "  Windkessel pressure within 1e-6: "
+          << yes_no(relative_difference(c["P_wk"].back(), r["P_wk"].back()) < 1e-6) << std::endl;
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+
+  out() << "straight run of 6 steps: exit status "
+        << run_scene(checkpoint_scene("straight", 6, 3), "straight.prm").status << std::endl;
+  out() << "run of 3 steps: exit status " << run_scene(checkpoint_scene("restarted", 3, 3), "restarted.prm").status
+        << std::endl;
+  out() << "restart to 6 steps: exit status "
+        << run_scene(checkpoint_scene("restarted", 6, 3), "restarted.prm", {"--restart", "restarted"}).status
+        << std::endl;
+
+  const auto steps = series_steps("restarted/timeseries.csv");
+  bool       once  = steps.size() == 7;
+  for (unsigned int i = 0; once && i < steps.size(); ++i)
+    once = steps[i] == i;
+  out() << "restarted series holds steps 0..6 once each: " << yes_no(once) << std::endl;
+  out() << "time series identical bit for bit: "
+        << yes_no(series_without_wall_time("straight/timeseries.csv") == series_without_wall_time("restarted/timeseries.csv"))
+        << std::endl;
+  out() << "state at step 6 identical bit for bit: "
+        << yes_no(state_lines("straight/checkpoints/step-000006/state.txt", false) ==
+                  state_lines("restarted/checkpoints/step-000006/state.txt", false))
+        << std::endl;
+  // The short run also wrote the fields of its last step (3); otherwise the records are the same.
+  const auto straight_times = pvd_times("straight/fluid.pvd"), restarted_times = pvd_times("restarted/fluid.pvd");
+  auto       expected_times = straight_times;
+  expected_times.insert(expected_times.begin() + 2, "0.00075");
+  out() << "fluid.pvd: the straight run's outputs and step 3's, each once, in order: "
+        << yes_no(restarted_times == expected_times) << std::endl;
+
+  if (n_ranks == 2)
+    {
+      // 1 rank -> 2 ranks: rank 0 alone writes a checkpoint at step 4, both ranks continue.
+      if (is_root())
+        out() << "run of 3 steps on 1 rank: exit status "
+              << run_on(MPI_COMM_SELF, checkpoint_scene("one_to_two", 3, 3), "one_to_two_start.prm", {}) << std::endl;
+      MPI_Barrier(MPI_COMM_WORLD);
+      out() << "its restart on 2 ranks: exit status "
+            << run_scene(checkpoint_scene("one_to_two", 6, 3), "one_to_two.prm", {"--restart", "one_to_two"}).status
+            << std::endl;
+      compare_to_tolerance("1 rank -> 2 ranks", "one_to_two/timeseries.csv", "straight/timeseries.csv");
+      // 2 ranks -> 1 rank: the 2-rank checkpoint of step 4, continued by rank 0 alone.
+      if (is_root())
+        {
+          out() << "restart of the 2-rank checkpoint on 1 rank: exit status "
+                << run_on(MPI_COMM_SELF, checkpoint_scene("two_to_one", 6, 3), "two_to_one.prm",
+                          {"--restart", "restarted/checkpoints/step-000003"})
+                << std::endl;
+          compare_to_tolerance("2 ranks -> 1 rank", "two_to_one/timeseries.csv", "straight/timeseries.csv");
+        }
+      MPI_Barrier(MPI_COMM_WORLD);
+    }
+}
