@@ -11,6 +11,8 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 
+#include <sstream>
+
 namespace valsalva::structure
 {
   using namespace dealii;
@@ -129,6 +131,7 @@ namespace valsalva::structure
     const AffineConstraints<double>          no_constraints;
     double                                   energy   = 0;
     bool                                     inverted = false;
+    unsigned int                             first_inverted = numbers::invalid_unsigned_int;
 
     residual = 0;
     if (tangent)
@@ -215,7 +218,8 @@ namespace valsalva::structure
             {
               // An inverted element (J <= 0): the state is unphysical. Keep assembling so that
               // every rank reaches the collective calls, and report it through the energy.
-              inverted = true;
+              inverted       = true;
+              first_inverted = std::min(first_inverted, cell->active_cell_index());
               continue;
             }
           cell->get_dof_indices(dofs);
@@ -231,6 +235,7 @@ namespace valsalva::structure
       tangent->compress(VectorOperation::add);
     if (raw_residual)
       raw_residual->compress(VectorOperation::add);
+    first_inverted_cell_ = Utilities::MPI::min(first_inverted, part_.comm());
     if (Utilities::MPI::logical_or(inverted, part_.comm()))
       return std::numeric_limits<double>::quiet_NaN();
     return Utilities::MPI::sum(energy, part_.comm());
@@ -241,10 +246,18 @@ namespace valsalva::structure
                                           TrilinosWrappers::MPI::Vector &f) const
   {
     const double energy = assemble(d, U, 1.0, AffineConstraints<double>(), f, nullptr);
-    AssertThrow(std::isfinite(energy),
-                ExcSceneError("Part " + part_.name() + ": an element is inverted (J <= 0); the part has "
-                              "deformed beyond what its mesh can represent (a smaller time step, a finer "
-                              "mesh or a stiffer volumetric penalty may help)."));
+    if (!std::isfinite(energy))
+      {
+        // Every rank holds the whole (replicated) mesh: any can say where the element is.
+        std::ostringstream where;
+        if (first_inverted_cell_ != numbers::invalid_unsigned_int)
+          for (const auto &cell : part_.triangulation().active_cell_iterators())
+            if (cell->active_cell_index() == first_inverted_cell_)
+              where << " (element " << first_inverted_cell_ << ", reference centre " << cell->center() << ")";
+        AssertThrow(false, ExcSceneError("Part " + part_.name() + ": an element is inverted (J <= 0)" + where.str() +
+                                         "; the part has deformed beyond what its mesh can represent (a smaller "
+                                         "time step, a finer mesh or a stiffer volumetric penalty may help)."));
+      }
     f *= -1.0;
     return energy;
   }

@@ -7,6 +7,7 @@
 #include "../tests.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <sys/wait.h>
 
 namespace valsalva::testing
@@ -88,6 +89,19 @@ subsection Checkpoints
       if (line.find("scene/file") == std::string::npos && (with_outputs || line.find("/pvd/") == std::string::npos))
         result.push_back(line);
     return result;
+  }
+
+  /// Removes what an earlier run of the test left (its output folders), on rank 0 of MPI_COMM_WORLD
+  /// if MPI is running, so that a restart never finds an old checkpoint.
+  inline void remove_folders(const std::vector<std::string> &folders)
+  {
+    int mpi_running = 0;
+    MPI_Initialized(&mpi_running);
+    if (!mpi_running || is_root())
+      for (const auto &f : folders)
+        std::filesystem::remove_all(f);
+    if (mpi_running)
+      MPI_Barrier(MPI_COMM_WORLD);
   }
 
   inline const char *yes_no(const bool b) { return b ? "yes" : "NO"; }

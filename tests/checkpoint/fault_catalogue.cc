@@ -42,6 +42,8 @@ namespace
 
 int main()
 {
+  remove_folders({"bad_input_output", "case_output", "guard_output", "good_output", "empty_folder", "corrupt_state",
+                  "corrupt_fields"});
   const std::string good = small_channel_scene;
   // Input errors.
   expect_stop("misspelled entry", replace(good, "set Viscosity = 1", "set Viscosty = 1"), {"Viscosty", "Did you mean <Viscosity>"});

@@ -19,6 +19,7 @@ using namespace valsalva::testing;
 
 int main()
 {
+  remove_folders({"reference", "killed"});
   std::ofstream out("output");
   std::ofstream("reference.prm") << checkpoint_scene("reference", 8, 2);
   std::ofstream("killed.prm") << checkpoint_scene("killed", 8, 2);

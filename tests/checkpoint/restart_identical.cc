@@ -67,6 +67,7 @@ int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  remove_folders({"straight", "restarted", "one_to_two", "two_to_one"});
 
   out() << "straight run of 6 steps: exit status "
         << run_scene(checkpoint_scene("straight", 6, 3), "straight.prm").status << std::endl;

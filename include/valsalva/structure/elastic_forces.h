@@ -52,6 +52,8 @@ namespace valsalva::structure
   private:
     const Material &material_of(const dealii::types::material_id id) const;
 
+    /// The lowest active-cell index of an element found inverted by the last assembly.
+    mutable unsigned int          first_inverted_cell_ = dealii::numbers::invalid_unsigned_int;
     const Part<dim>              &part_;
     const MaterialMap            &materials_;
     const FibreField<dim>        &fibres_;
