@@ -47,16 +47,16 @@ def main():
     WORK.mkdir(parents=True, exist_ok=True)
     small_3d = [("    set Global refinements  = 4", "    set Global refinements  = 3"),
                 ("      set Global refinements  = 2", "      set Global refinements  = 1")]
-    cases = [("2D ring, 64 x 64 cells", "prm/benchmarks/relaxing_ring_2d.prm", 40, 5e-4, 10, []),
+    cases = [("2D ring, 32 x 32 cells", "prm/benchmarks/relaxing_ring_2d.prm", 40, 5e-4, 10, []),
              ("3D shell, 8^3 cells", "prm/benchmarks/elastic_shell_3d.prm", 4, 1e-3, 2, small_3d)]
     lines = ["# What checkpoints cost", "",
              f"`bench/checkpoint_cost.py` on {platform.node()} ({platform.processor() or platform.machine()}, 1 MPI "
              "rank, Release build). Each scene runs twice in the same invocation: with checkpoints off (the "
              "reference) and with one every K steps. A checkpoint is written, then the run resumes from it "
              "(doc/checkpoints.md): the figure is both. Seconds from summary.json's wall_time_by_phase.", "",
-             "| scene | cells | DoFs | steps | K | checkpoints | s per checkpoint | MB per checkpoint | "
-             "s per step, off | s per step, on | overhead |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| scene | cells | DoFs | steps | K | checkpoints | s writing + reading | MB | wall s off | wall s on | "
+             "extra s per checkpoint | overhead at one per 30 min |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, base, steps, dt, interval, edits in cases:
         tag = name.split(",")[0].replace(" ", "_")
         off = run(tag + "_off", variant(base, tag + "_off", steps, dt, 0, edits))
@@ -65,13 +65,18 @@ def main():
         per_checkpoint = on["wall_time_by_phase"].get("checkpoint", 0.0) / n
         checkpoints = sorted((WORK / (tag + "_on") / "checkpoints").glob("step-*"))
         size = folder_size(checkpoints[-1]) / 1e6
-        per_step_off, per_step_on = off["wall_time"] / steps, on["wall_time"] / steps
+        # Averaged over all checkpoints, the last of which (after the last step) is not read back.
+        extra = (on["wall_time"] - off["wall_time"]) / n
         lines.append(f"| {name} | {on['cells']} | {on['dofs']} | {steps} | {interval} | {n} | {per_checkpoint:.3f} | "
-                     f"{size:.2f} | {per_step_off:.3f} | {per_step_on:.3f} | "
-                     f"{100 * (per_step_on / per_step_off - 1):+.1f} % |")
-    lines += ["", "A checkpoint costs about as much as a few time steps; at the default of one every 30 minutes "
-              "of wall time the overhead is negligible. Its size is dominated by the three fluid solutions "
-              "(u^n, u^{n-1}, u^{n-2}) that BDF2 needs.", ""]
+                     f"{size:.2f} | {off['wall_time']:.1f} | {on['wall_time']:.1f} | {extra:.1f} | "
+                     f"{100 * max(extra, 0) / 1800:.2f} % |")
+    lines += ["", "Writing and reading a checkpoint is quick; most of its extra cost comes after it: the resumed "
+              "run builds the AMG preconditioner and the pressure operators again and redoes the coupling's "
+              "point search, as after a mesh refinement (doc/checkpoints.md says why it resumes). Timings on "
+              "this shared two-core machine vary by 20-50 % between runs, so a difference below that (the 2D "
+              "row) is noise. At the default of one checkpoint every 30 minutes of wall time the overhead is "
+              "the last column. The size is dominated by the three fluid solutions (u^n, u^{n-1}, u^{n-2}) "
+              "that BDF2 needs.", ""]
     (ROOT / "doc" / "checkpoint-cost.md").write_text("\n".join(lines))
     print("\n".join(lines))
 

@@ -120,6 +120,26 @@ namespace valsalva::io
     return final_name;
   }
 
+  unsigned int CheckpointStore::discard_after(const int step)
+  {
+    unsigned int removed = 0;
+    if (root_ && fs::is_directory(directory_))
+      {
+        std::error_code code;
+        for (const auto &entry : fs::directory_iterator(directory_, code))
+          {
+            const std::string name = entry.path().filename().string();
+            if (name.rfind("step-", 0) == 0 && std::atoi(name.c_str() + 5) > step)
+              {
+                removed += name.find(".partial") == std::string::npos ? 1 : 0;
+                fs::remove_all(entry.path(), code);
+              }
+          }
+      }
+    MPI_Barrier(comm_);
+    return Utilities::MPI::broadcast(comm_, removed, 0);
+  }
+
   bool CheckpointStore::has(const unsigned int step) const
   {
     return fs::exists(state_file(folder_of(step)));

@@ -494,10 +494,18 @@ namespace valsalva
             series = std::make_unique<io::TimeSeriesWriter>(directory + "/timeseries.csv", columns, comm_, step);
             log_ << "Restarted from " << restarted_from_ << ": step " << step << ", t = "
                  << describe_time(solver_->time()) << std::endl;
+            // Later checkpoints belong to the interrupted run's future, which this run replaces.
+            if (const unsigned int removed = checkpoints_.discard_after(step); removed > 0)
+              log_ << "Removed " << removed << " checkpoint(s) after step " << step << " in " << directory
+                   << "/checkpoints (the time series continues from step " << step << " too)." << std::endl;
           }
         else
           {
             series = std::make_unique<io::TimeSeriesWriter>(directory + "/timeseries.csv", columns, comm_);
+            // A fresh run rewrites the results; an earlier run's checkpoints would not match them.
+            if (const unsigned int removed = checkpoints_.discard_after(-1); removed > 0)
+              log_ << "Removed " << removed << " checkpoint(s) of an earlier run in " << directory << "/checkpoints."
+                   << std::endl;
             TimerOutput::Scope t(timer_, "setup");
             solver_->set_initial_condition(scene_parameters_.start_time);
             refine_initial_regions();

@@ -9,6 +9,7 @@
 //    relative residual of 1e-8, and a different partition sums in another order, so the
 //    kinetic energy must agree to 1e-6 and the walls' largest displacement (a small difference
 //    of positions) to 1e-5, relative.
+// An earlier run's checkpoints in the output folder must not disturb a fresh run.
 // The scene (checkpoint_scene.h) has a refined mesh, immersed tethered parts and circulation
 // models; N = 3 steps of 0.25 ms, with a checkpoint every 3 steps: the checkpoint step is also a
 // refinement step, and the last step of the short run refines too.
@@ -69,6 +70,10 @@ int main(int argc, char **argv)
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   remove_folders({"straight", "restarted", "one_to_two", "two_to_one"});
 
+  // An earlier, longer run in the same folder leaves newer checkpoints (9 and 12): the straight run
+  // must not mistake them for its own.
+  out() << "earlier run of 12 steps in the same folder: exit status "
+        << run_scene(checkpoint_scene("straight", 12, 3), "straight.prm").status << std::endl;
   out() << "straight run of 6 steps: exit status "
         << run_scene(checkpoint_scene("straight", 6, 3), "straight.prm").status << std::endl;
   out() << "run of 3 steps: exit status " << run_scene(checkpoint_scene("restarted", 3, 3), "restarted.prm").status

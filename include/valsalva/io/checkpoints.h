@@ -44,6 +44,9 @@ namespace valsalva::io
     /// Renames the partial folder of @p step to its final name, removes checkpoints beyond
     /// Keep, and returns the final path.
     std::string commit(const unsigned int step);
+    /// Removes the checkpoints after @p step (all with -1): a fresh run's folder may hold an
+    /// earlier run's, a restarted run's those of the branch it abandons. Returns how many.
+    unsigned int discard_after(const int step);
     /// Whether the checkpoint of @p step exists (complete).
     bool has(const unsigned int step) const;
     /// The last complete checkpoint of this run (or the one it restarted from); empty if none.
