@@ -115,22 +115,88 @@ namespace valsalva::coupling
           if (!found.empty())
             {
               std::sort(found.begin(), found.end());
-              candidates_.push_back({cell, std::move(found), {}, {}, {}});
+              candidates_.push_back({cell, std::move(found), {}, {}, {}, {}});
             }
         }
+    if (parameters_.kernel != Kernel::variational)
+      find_box_cells();
     searched_positions_ = all_positions_;
     search_valid_       = true;
     ++n_searches_;
   }
 
   template <int dim>
-  double ImmersedCoupling<dim>::kernel_weight(const unsigned int l, const Point<dim> &x, const double JxW) const
+  QGauss<dim> ImmersedCoupling<dim>::kernel_quadrature() const
   {
-    const Tensor<1, dim> y = x - all_positions_[l];
-    const double         k = delta<dim>(parameters_.kernel, y, spacing_);
-    if (k == 0)
-      return 0;
-    return k * JxW * (correction_a_[l] + correction_b_[l] * (y / spacing_));
+    return QGauss<dim>(fluid_dofs_.get_fe().base_element(0).degree + 2);
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::find_box_cells()
+  {
+    // A cell is a box when its mapped quadrature points are the tensor product of their
+    // coordinates along the axes (QGauss orders them with x running fastest).
+    const QGauss<1>     line(fluid_dofs_.get_fe().base_element(0).degree + 2);
+    const unsigned int  n = line.size();
+    const QGauss<dim>   quadrature = kernel_quadrature();
+    FEValues<dim>       values(fluid_mapping_, fluid_dofs_.get_fe(), quadrature, update_quadrature_points);
+    for (auto &c : candidates_)
+      {
+        values.reinit(c.cell);
+        std::array<std::vector<double>, dim> axes;
+        for (unsigned int d = 0, stride = 1; d < dim; ++d, stride *= n)
+          for (unsigned int i = 0; i < n; ++i)
+            axes[d].push_back(values.quadrature_point(i * stride)[d]);
+        const double tolerance = 1e-12 * c.cell->diameter();
+        bool         box       = true;
+        for (unsigned int q = 0; q < quadrature.size() && box; ++q)
+          for (unsigned int d = 0, stride = 1; d < dim && box; ++d, stride *= n)
+            box = std::abs(values.quadrature_point(q)[d] - axes[d][(q / stride) % n]) <= tolerance;
+        if (box)
+          c.axis_coordinates = axes;
+      }
+  }
+
+  template <int dim>
+  bool ImmersedCoupling<dim>::kernel_values(const CellCandidates &c, const FEValues<dim> &values, const unsigned int l,
+                                            std::vector<double> &K) const
+  {
+    const Point<dim> &X = all_positions_[l];
+    const unsigned int n_q = values.n_quadrature_points;
+    K.resize(n_q);
+    if (c.axis_coordinates[0].empty())
+      {
+        bool any = false;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            K[q] = delta<dim>(parameters_.kernel, values.quadrature_point(q) - X, spacing_) * values.JxW(q);
+            any  = any || K[q] != 0;
+          }
+        return any;
+      }
+    // A box: dim 1D kernels of n points each instead of n^dim kernel evaluations.
+    const unsigned int                  n = c.axis_coordinates[0].size();
+    std::array<std::array<double, 8>, dim> factors;
+    Assert(n <= 8, ExcInternalError());
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        bool any = false;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            factors[d][i] = phi(parameters_.kernel, (c.axis_coordinates[d][i] - X[d]) / spacing_) / spacing_;
+            any           = any || factors[d][i] != 0;
+          }
+        if (!any)
+          return false;
+      }
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        double value = values.JxW(q);
+        for (unsigned int d = 0, stride = 1; d < dim; ++d, stride *= n)
+          value *= factors[d][(q / stride) % n];
+        K[q] = value;
+      }
+    return true;
   }
 
   template <int dim>
@@ -207,19 +273,23 @@ namespace valsalva::coupling
     // Moments of the kernel over the fluid quadrature points: 1, y, y y^T (y in units of h).
     const unsigned int  width = 1 + dim + dim * dim;
     std::vector<double> moments(n * width, 0.0);
-    const QGauss<dim>   quadrature(fluid_dofs_.get_fe().base_element(0).degree + 2);
+    const QGauss<dim>   quadrature = kernel_quadrature();
     FEValues<dim>       fe_values(fluid_mapping_, fluid_dofs_.get_fe(), quadrature,
                                   update_quadrature_points | update_JxW_values);
+    std::vector<double> K;
     for (const auto &c : candidates_)
       {
         fe_values.reinit(c.cell);
         for (const unsigned int l : c.points)
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            if (!kernel_values(c, fe_values, l, K))
+              continue;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              const Tensor<1, dim> y = fe_values.quadrature_point(q) - all_positions_[l];
-              const double         k = delta<dim>(parameters_.kernel, y, spacing_) * fe_values.JxW(q);
+              const double k = K[q];
               if (k == 0)
                 continue;
+              const Tensor<1, dim> y = fe_values.quadrature_point(q) - all_positions_[l];
               const Tensor<1, dim> s = y / spacing_;
               double              *m = &moments[l * width];
               m[0] += k;
@@ -230,6 +300,7 @@ namespace valsalva::coupling
                     m[1 + dim + i * dim + j] += k * s[i] * s[j];
                 }
             }
+          }
       }
     Utilities::MPI::sum(moments, comm_, moments);
     correction_a_.assign(n, 0.0);
@@ -305,24 +376,26 @@ namespace valsalva::coupling
         }
     else
       {
-        const QGauss<dim> quadrature(fe.base_element(0).degree + 2);
+        const QGauss<dim> quadrature = kernel_quadrature();
         FEValues<dim>     values(fluid_mapping_, fe, quadrature, update_values | update_quadrature_points | update_JxW_values);
         std::vector<Tensor<1, dim>> g(quadrature.size());
+        std::vector<double>         K;
         for (const auto &c : candidates_)
           {
             values.reinit(c.cell);
             std::fill(g.begin(), g.end(), Tensor<1, dim>());
             bool touched = false;
             for (const unsigned int l : c.points)
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                {
-                  const double K = kernel_weight(l, values.quadrature_point(q), values.JxW(q));
-                  if (K != 0)
+              {
+                if (!kernel_values(c, values, l, K))
+                  continue;
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  if (K[q] != 0)
                     {
-                      g[q] += K * all_F[l];
+                      g[q] += K[q] * correction(l, values.quadrature_point(q) - all_positions_[l]) * all_F[l];
                       touched = true;
                     }
-                }
+              }
             if (!touched)
               continue;
             cell_rhs = 0;
@@ -359,20 +432,31 @@ namespace valsalva::coupling
         }
     else
       {
-        const QGauss<dim> quadrature(fe.base_element(0).degree + 2);
+        const QGauss<dim> quadrature = kernel_quadrature();
         FEValues<dim>     values(fluid_mapping_, fe, quadrature, update_values | update_quadrature_points | update_JxW_values);
         u.resize(quadrature.size());
+        std::vector<double> K;
         for (const auto &c : candidates_)
           {
             values.reinit(c.cell);
-            values[velocity].get_function_values(solution, u);
+            bool evaluated = false; // the velocity is evaluated only on cells that a kernel reaches
             for (const unsigned int l : c.points)
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                {
-                  const double K = kernel_weight(l, values.quadrature_point(q), values.JxW(q));
-                  for (unsigned int d = 0; d < dim && K != 0; ++d)
-                    sums[l * dim + d] += K * u[q][d];
-                }
+              {
+                if (!kernel_values(c, values, l, K))
+                  continue;
+                if (!evaluated)
+                  {
+                    values[velocity].get_function_values(solution, u);
+                    evaluated = true;
+                  }
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  if (K[q] != 0)
+                    {
+                      const double weight = K[q] * correction(l, values.quadrature_point(q) - all_positions_[l]);
+                      for (unsigned int d = 0; d < dim; ++d)
+                        sums[l * dim + d] += weight * u[q][d];
+                    }
+              }
           }
       }
     Utilities::MPI::sum(sums, comm_, sums);

@@ -25,13 +25,16 @@
 #include <valsalva/structure/part.h>
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <memory>
+#include <array>
 #include <vector>
 
 namespace valsalva::coupling
@@ -96,13 +99,27 @@ namespace valsalva::coupling
       std::vector<dealii::Point<dim>> unit_points;
       std::vector<unsigned int>       held;
       std::vector<dealii::Point<dim>> held_unit_points;
+      /// Kernels: for a cell that is an axis-aligned box, the coordinates of its quadrature
+      /// points along each axis (empty otherwise): the kernel then factors into dim 1D products.
+      std::array<std::vector<double>, dim> axis_coordinates;
     };
 
     void search();
     /// Kernels: the moment corrections of every point; variational: which points each cell holds.
     void compute_weights();
-    /// K_lq for candidate @p k of a cell whose quadrature points are @p x and weights @p JxW.
-    double kernel_weight(const unsigned int l, const dealii::Point<dim> &x, const double JxW) const;
+    /// Finds the axis coordinates of the box cells among the candidates.
+    void find_box_cells();
+    /// delta(x_q - X_l) JxW_q at the quadrature points of candidate @p c (@p values reinit on its
+    /// cell) into @p K; false if all are zero (the point's kernel does not reach the cell).
+    bool kernel_values(const CellCandidates &c, const dealii::FEValues<dim> &values, const unsigned int l,
+                       std::vector<double> &K) const;
+    /// The moment correction a_l + b_l . y / h of point @p l at offset @p y.
+    double correction(const unsigned int l, const dealii::Tensor<1, dim> &y) const
+    {
+      return correction_a_[l] + correction_b_[l] * (y / spacing_);
+    }
+    /// The quadrature of the kernels' fluid integrals: Gauss with degree + 2 points per direction.
+    dealii::QGauss<dim> kernel_quadrature() const;
 
     const CouplingParameters                &parameters_;
     const structure::Part<dim>              &part_;
