@@ -7,7 +7,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
 endif()
 deal_ii_initialize_cached_variables()
-project(valsalva CXX)
+# C: ITK's configuration probes HDF5 with a C test program.
+project(valsalva C CXX)
 
 foreach(_feature MPI P4EST TRILINOS)
   if(NOT DEAL_II_WITH_${_feature})
@@ -20,6 +21,18 @@ add_library(valsalva SHARED ${VALSALVA_SOURCES})
 target_include_directories(valsalva PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(valsalva PUBLIC VALSALVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(valsalva)
+# CT images (source/image only): Debian's ITK, its IO modules registered in code.
+find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOMeta ITKIONRRD ITKIOGDCM
+             HINTS /usr/lib/cmake/ITK-5.2)
+# /usr/include as -I would break the C++ headers' #include_next: keep only ITK's own folders.
+set(_itk_includes ${ITK_INCLUDE_DIRS})
+list(REMOVE_ITEM _itk_includes /usr/include)
+foreach(_source ${VALSALVA_SOURCES})
+  if(_source MATCHES "/source/image/")
+    set_property(SOURCE ${_source} APPEND PROPERTY INCLUDE_DIRECTORIES ${_itk_includes})
+  endif()
+endforeach()
+target_link_libraries(valsalva ${ITK_LIBRARIES})
 
 add_subdirectory(app)
 add_subdirectory(bench/cpp)
