@@ -1,6 +1,7 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/image/segmentation.h>
 
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
@@ -102,6 +103,61 @@ namespace valsalva::image
         both += a.labels[v] != 0 && b.labels[v] != 0;
       }
     return na + nb > 0 ? 2.0 * both / (na + nb) : 1.0;
+  }
+
+  std::pair<Point<3>, Tensor<1, 3>> fit_plane(const CTVolume &mask)
+  {
+    std::vector<Point<3>> points;
+    for (unsigned int k = 0; k < mask.size[2]; ++k)
+      for (unsigned int j = 0; j < mask.size[1]; ++j)
+        for (unsigned int i = 0; i < mask.size[0]; ++i)
+          if (mask.value(i, j, k) != 0)
+            points.push_back(mask.physical_point(i, j, k));
+    AssertThrow(points.size() >= 3, ExcMessage("fit_plane(): the mask has fewer than 3 voxels"));
+    Point<3> centre;
+    for (const auto &p : points)
+      centre += p / double(points.size());
+    SymmetricTensor<2, 3> covariance;
+    for (const auto &p : points)
+      covariance += symmetrize(outer_product(p - centre, p - centre));
+    // Eigenvalues in descending order: the last eigenvector is the normal.
+    const auto eigen = eigenvectors(covariance);
+    return {centre, eigen[2].second};
+  }
+
+  double section_equivalent_diameter(const CTVolume &image, const LabelVolume &labels, const Point<3> &centre,
+                                     const Tensor<1, 3> &normal, const double max_radius)
+  {
+    // An orthonormal frame (e1, e2) of the plane.
+    const Tensor<1, 3> n  = normal / normal.norm();
+    Tensor<1, 3>       e1 = std::abs(n[0]) < 0.9 ? Tensor<1, 3>({1, 0, 0}) : Tensor<1, 3>({0, 1, 0});
+    e1 -= (e1 * n) * n;
+    e1 /= e1.norm();
+    const Tensor<1, 3> e2   = cross_product_3d(n, e1);
+    const double       step = 0.25 * std::min({image.spacing[0], image.spacing[1], image.spacing[2]});
+    auto lumen_at = [&](const Point<3> &x) {
+      const Point<3> c = image.continuous_index(x);
+      long           index[3];
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          index[d] = std::lround(c[d]);
+          if (index[d] < 0 || index[d] >= long(image.size[d]))
+            return false;
+        }
+      return labels.labels[image.linear_index(index[0], index[1], index[2])] != 0;
+    };
+    const unsigned int n_rays = 360;
+    double             area   = 0;
+    for (unsigned int r = 0; r < n_rays; ++r)
+      {
+        const double       theta = 2 * numbers::PI * r / n_rays;
+        const Tensor<1, 3> ray   = std::cos(theta) * e1 + std::sin(theta) * e2;
+        double             reach = 0;
+        while (reach < max_radius && lumen_at(centre + (reach + step) * ray))
+          reach += step;
+        area += 0.5 * reach * reach * 2 * numbers::PI / n_rays;
+      }
+    return 2 * std::sqrt(area / numbers::PI);
   }
 
   double slice_equivalent_diameter(const CTVolume &image, const LabelVolume &labels, const unsigned int k)

@@ -4,7 +4,8 @@
 // lumen (voxel centres inside it) at least 0.95, and the equivalent diameters 2 sqrt(A / pi)
 // of the lumen at the annulus, the sinuses and the sinotubular junction within 5 % of the
 // exact ones (from the phantom's analytic cross-section areas). The phantom goes through a
-// NIfTI file first, as a user's image would.
+// NIfTI file first, as a user's image would. A plane fitted to a mask of the annulus slice is
+// that slice (normal along z), and the lumen's section in it has the annulus's diameter.
 #include "../tests.h"
 
 #include <valsalva/image/phantom.h>
@@ -43,6 +44,24 @@ int main(int argc, char **argv)
       check_range("equivalent diameter at the " + name + " / exact", measured / expected, 0.95, 1.05);
       std::cerr << name << ": " << measured << " cm, exact " << expected << " cm" << std::endl;
     }
+  {
+    // A landmark-like mask: the lumen voxels of the annulus slice; its plane is z = annulus_z.
+    CTVolume ring = image;
+    for (unsigned int k = 0; k < image.size[2]; ++k)
+      for (unsigned int j = 0; j < image.size[1]; ++j)
+        for (unsigned int i = 0; i < image.size[0]; ++i)
+          {
+            const auto x       = image.physical_point(i, j, k);
+            ring.value(i, j, k) = std::abs(x[2] - phantom.annulus_z) < 0.5 * image.spacing[2] && phantom.in_lumen(x);
+          }
+    const auto [centre, normal] = fit_plane(ring);
+    out() << "plane fitted to the annulus mask: normal along z: " << (std::abs(std::abs(normal[2]) - 1) < 1e-6 ? "yes" : "NO")
+          << ", centre on the axis: " << (std::hypot(centre[0], centre[1]) < 0.5 * image.spacing[0] ? "yes" : "NO")
+          << std::endl;
+    const double measured = section_equivalent_diameter(image, lumen, centre, normal, 3);
+    const double expected = 2 * std::sqrt(phantom.area(centre[2]) / dealii::numbers::PI);
+    check_range("equivalent diameter of the section in that plane / exact", measured / expected, 0.95, 1.05);
+  }
   {
     bool named = false;
     try

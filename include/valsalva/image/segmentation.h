@@ -28,6 +28,16 @@ namespace valsalva::image
   /// Dice coefficient 2 |A and B| / (|A| + |B|) of two label volumes of the same size.
   double dice(const LabelVolume &a, const LabelVolume &b);
 
+  /// The centroid and the unit normal of the plane that fits the non-zero voxels of @p mask best
+  /// (least squares: the direction of least spread), as for a landmark mask of a valve ring.
+  std::pair<dealii::Point<3>, dealii::Tensor<1, 3>> fit_plane(const CTVolume &mask);
+
+  /// The equivalent diameter 2 sqrt(area / pi) (cm) of the lumen's cross-section in the plane
+  /// through @p centre with normal @p normal: along 360 rays from the centre, the lumen reaches
+  /// to its first non-lumen voxel (a star-shaped section, as a vessel's is).
+  double section_equivalent_diameter(const CTVolume &image, const LabelVolume &labels, const dealii::Point<3> &centre,
+                                     const dealii::Tensor<1, 3> &normal, const double max_radius);
+
   /// The equivalent diameter 2 sqrt(area / pi) of the lumen in slice @p k (cm), for an image
   /// whose third axis is the slice axis.
   double slice_equivalent_diameter(const CTVolume &image, const LabelVolume &labels, const unsigned int k);
