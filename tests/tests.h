@@ -153,6 +153,26 @@ subsection Fluid
 end
 )";
 
+  /// Whether @p action throws a deal.II exception whose message contains every one of @p words.
+  template <typename Action>
+  bool fails_naming(const Action &action, const std::vector<std::string> &words)
+  {
+    try
+      {
+        action();
+      }
+    catch (dealii::ExceptionBase &e)
+      {
+        std::ostringstream message;
+        e.print_info(message);
+        for (const auto &w : words)
+          if (message.str().find(w) == std::string::npos)
+            return false;
+        return true;
+      }
+    return false;
+  }
+
   // Bad-input checks: a scene text altered in one place must fail with a message naming words.
   inline std::string join_words(const std::vector<std::string> &words)
   {

@@ -100,32 +100,13 @@ int main(int argc, char **argv)
         << k_max << std::endl;
   std::nth_element(blood.begin(), blood.begin() + blood.size() / 2, blood.end());
   check_range("median HU under the annulus mask", blood[blood.size() / 2], 76, 513);
-  {
-    std::ostringstream log, errors;
-    bool               named = false;
-    try
-      {
-        valsalva::image::read_ct_volume("Model/Image file", "no_such_image.nii.gz");
-      }
-    catch (dealii::ExceptionBase &e)
-      {
-        std::ostringstream m;
-        e.print_info(m);
-        named = m.str().find("no_such_image.nii.gz") != std::string::npos && m.str().find("Model/Image file") != std::string::npos;
-      }
-    out() << "missing image: message names the entry and the file: " << (named ? "yes" : "NO") << std::endl;
-    std::ofstream("corrupt.nii.gz") << "not an image";
-    named = false;
-    try
-      {
-        valsalva::image::read_ct_volume("Model/Image file", "corrupt.nii.gz");
-      }
-    catch (dealii::ExceptionBase &e)
-      {
-        std::ostringstream m;
-        e.print_info(m);
-        named = m.str().find("corrupt.nii.gz") != std::string::npos && m.str().find("readable") != std::string::npos;
-      }
-    out() << "corrupt image: message names the file and the readable formats: " << (named ? "yes" : "NO") << std::endl;
-  }
+  out() << "missing image: message names the entry and the file: "
+        << (fails_naming([] { valsalva::image::read_ct_volume("Model/Image file", "no_such_image.nii.gz"); },
+                         {"no_such_image.nii.gz", "Model/Image file"}) ? "yes" : "NO")
+        << std::endl;
+  std::ofstream("corrupt.nii.gz") << "not an image";
+  out() << "corrupt image: message names the file and the readable formats: "
+        << (fails_naming([] { valsalva::image::read_ct_volume("Model/Image file", "corrupt.nii.gz"); },
+                         {"corrupt.nii.gz", "readable"}) ? "yes" : "NO")
+        << std::endl;
 }

@@ -62,18 +62,8 @@ int main(int argc, char **argv)
     const double expected = 2 * std::sqrt(phantom.area(centre[2]) / dealii::numbers::PI);
     check_range("equivalent diameter of the section in that plane / exact", measured / expected, 0.95, 1.05);
   }
-  {
-    bool named = false;
-    try
-      {
-        segment_lumen(image, dealii::Point<3>(0, 2.5, phantom.sinus_z), 150, 700, "Model/Segmentation");
-      }
-    catch (dealii::ExceptionBase &e)
-      {
-        std::ostringstream m;
-        e.print_info(m);
-        named = m.str().find("Model/Segmentation/Seed") != std::string::npos && m.str().find("HU") != std::string::npos;
-      }
-    out() << "seed outside the lumen: message names the entry and the intensity: " << (named ? "yes" : "NO") << std::endl;
-  }
+  out() << "seed outside the lumen: message names the entry and the intensity: "
+        << (fails_naming([&] { segment_lumen(image, dealii::Point<3>(0, 2.5, phantom.sinus_z), 150, 700, "Model/Segmentation"); },
+                         {"Model/Segmentation/Seed", "HU"}) ? "yes" : "NO")
+        << std::endl;
 }
