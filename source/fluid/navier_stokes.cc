@@ -913,11 +913,17 @@ namespace valsalva::fluid
     std::vector<BlockVector> out(3, BlockVector(owned_partitioning_, communicator()));
     std::vector<BlockVector *> out_pointers = {&out[0], &out[1], &out[2]};
     transfer.interpolate(out_pointers);
-    for (auto &v : out)
+    take_transferred_solutions(out);
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::take_transferred_solutions(std::vector<BlockVector> &transferred)
+  {
+    for (auto &v : transferred)
       hanging_node_constraints_.distribute(v);
-    solution_       = out[0];
-    old_solution_   = out[1];
-    older_solution_ = out[2];
+    solution_       = transferred[0];
+    old_solution_   = transferred[1];
+    older_solution_ = transferred[2];
   }
 
   template <int dim>
@@ -963,14 +969,10 @@ namespace valsalva::fluid
     std::vector<BlockVector> in(3, BlockVector(owned_partitioning_, communicator()));
     std::vector<BlockVector *> pointers = {&in[0], &in[1], &in[2]};
     transfer.deserialize(pointers);
-    for (auto &v : in)
-      hanging_node_constraints_.distribute(v);
-    solution_       = in[0];
-    old_solution_   = in[1];
-    older_solution_ = in[2];
-    time_           = history.time;
-    dt_             = history.dt;
-    history_steps_  = history.history_steps;
+    take_transferred_solutions(in);
+    time_          = history.time;
+    dt_            = history.dt;
+    history_steps_ = history.history_steps;
     make_constraints(time_);
   }
 

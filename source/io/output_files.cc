@@ -21,9 +21,7 @@ namespace valsalva::io
       return;
     out_.open(filename);
     AssertThrow(out_.good(), ExcSceneError("Cannot write the time series file <" + filename + ">."));
-    for (unsigned int i = 0; i < columns_.size(); ++i)
-      out_ << (i ? "," : "") << columns_[i];
-    out_ << '\n' << std::flush;
+    out_ << join(columns_, ",") << '\n' << std::flush;
   }
 
   TimeSeriesWriter::TimeSeriesWriter(const std::string &filename, const std::vector<std::string> &columns,

@@ -62,6 +62,12 @@ namespace valsalva
       return parameters;
     }
 
+    /// The scene's effects as one line, as a checkpoint records them.
+    std::string effects_text(const SceneParameters &parameters)
+    {
+      return join(std::vector<std::string>(parameters.effects.begin(), parameters.effects.end()), ", ");
+    }
+
     std::string describe_time(const double t)
     {
       std::ostringstream s;
@@ -348,8 +354,7 @@ namespace valsalva
 
     io::StateArchive archive;
     archive.set_text("scene/file", scene_.filename());
-    archive.set_text("scene/effects", join(std::vector<std::string>(scene_parameters_.effects.begin(),
-                                                                   scene_parameters_.effects.end()), ", "));
+    archive.set_text("scene/effects", effects_text(scene_parameters_));
     archive.set("scene/dimension", dim);
     archive.set("scene/start time", scene_parameters_.start_time);
     archive.set("scene/ranks", Utilities::MPI::n_mpi_processes(comm_));
@@ -382,8 +387,7 @@ namespace valsalva
   template <int dim>
   void FluidSimulation<dim>::check_compatible(const io::StateArchive &archive, const std::string &folder) const
   {
-    const std::string effects = join(std::vector<std::string>(scene_parameters_.effects.begin(),
-                                                              scene_parameters_.effects.end()), ", ");
+    const std::string effects = effects_text(scene_parameters_);
     auto mismatch = [&](const std::string &what, const std::string &theirs, const std::string &ours) {
       return ExcSceneError("The checkpoint <" + folder + "> cannot continue this scene: its " + what + " is " + theirs +
                            ", this scene's is " + ours + ". Restart with the scene of the interrupted run (" +
@@ -447,8 +451,6 @@ namespace valsalva
     times_                   = archive.get("run/coefficients/time");
     drag_                    = archive.get("run/coefficients/drag");
     lift_                    = archive.get("run/coefficients/lift");
-    if (!times_.empty())
-      last_coefficients_ = {drag_.back(), lift_.back(), last_coefficients_.size() == 3 ? last_coefficients_[2] : 0.0};
     checkpoints_.set_latest(folder);
     return step;
   }

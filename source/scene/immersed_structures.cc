@@ -560,8 +560,7 @@ namespace valsalva
         p->part->set_displacement(vector_from_cells(*p->part, archive.get(key + "/displacement"), key + "/displacement"));
         p->part->set_velocity(vector_from_cells(*p->part, archive.get(key + "/velocity"), key + "/velocity"));
         p->record->load(archive, key + "/pvd");
-        p->coupling->move_points(p->part->displacement());
-        measure(*p);
+        measure(*p); // the points follow in the next step's before_fluid_step()
       }
   }
 

@@ -165,6 +165,9 @@ namespace valsalva::fluid
     /// The tolerance is the larger of the relative one and @p absolute_tolerance.
     LinearSolveInfo solve_linear(BlockVector &solution_owned, const dealii::AffineConstraints<double> &constraints,
                                  const double absolute_tolerance);
+    /// u^n, u^{n-1}, u^{n-2} from vectors moved onto the current mesh (refinement, or a
+    /// checkpoint), with the hanging-node constraints applied.
+    void take_transferred_solutions(std::vector<BlockVector> &transferred);
     /// Sets the locally owned constrained entries of @p owned to zero.
     void zero_constrained_entries(BlockVector &owned) const;
     /// Removes the mean of the pressure when it is only defined up to a constant.
