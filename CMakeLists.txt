@@ -22,7 +22,8 @@ target_include_directories(valsalva PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(valsalva PUBLIC VALSALVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(valsalva)
 # CT images (source/image only): Debian's ITK, its IO modules registered in code.
-find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOMeta ITKIONRRD ITKIOGDCM
+find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOMeta ITKIONRRD ITKIOGDCM ITKIOPNG
+             ITKAnisotropicSmoothing ITKLevelSets ITKDistanceMap
              HINTS /usr/lib/cmake/ITK-5.2)
 # /usr/include as -I would break the C++ headers' #include_next: keep only ITK's own folders.
 set(_itk_includes ${ITK_INCLUDE_DIRS})

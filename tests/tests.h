@@ -110,6 +110,8 @@ namespace valsalva::testing
     return std::nan("");
   }
 
+  inline const char *yes_no(const bool b) { return b ? "yes" : "NO"; }
+
   inline void check_range(const std::string &what, const double value, const double low, const double high)
   {
     out() << what << " in [" << low << ", " << high << "]: " << (value >= low && value <= high ? "yes" : "NO")

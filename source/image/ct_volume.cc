@@ -1,6 +1,8 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/image/ct_volume.h>
 
+#include "itk_image.h"
+
 #include <itkGDCMImageIOFactory.h>
 #include <itkGDCMSeriesFileNames.h>
 #include <itkImage.h>
@@ -21,8 +23,8 @@ namespace valsalva::image
 
   namespace
   {
-    using ItkImage = itk::Image<float, 3>;
-    constexpr double mm = 0.1; // cm
+    using ItkImage = itk_image::Float;
+    using itk_image::from_itk;
 
     /// The formats this build reads, registered explicitly (no global ITK CMake machinery).
     void register_formats()
@@ -36,21 +38,6 @@ namespace valsalva::image
       });
     }
 
-    CTVolume from_itk(const ItkImage &image)
-    {
-      CTVolume   v;
-      const auto region = image.GetLargestPossibleRegion();
-      for (unsigned int d = 0; d < 3; ++d)
-        {
-          v.size[d]    = region.GetSize()[d];
-          v.spacing[d] = image.GetSpacing()[d] * mm;
-          v.origin[d]  = image.GetOrigin()[d] * mm;
-          for (unsigned int e = 0; e < 3; ++e)
-            v.direction[d][e] = image.GetDirection()[d][e];
-        }
-      v.values.assign(image.GetBufferPointer(), image.GetBufferPointer() + v.n_voxels());
-      return v;
-    }
   } // namespace
 
   Point<3> CTVolume::physical_point(const unsigned int i, const unsigned int j, const unsigned int k) const
@@ -131,25 +118,7 @@ namespace valsalva::image
   void write_ct_volume(const CTVolume &volume, const std::string &file_name)
   {
     register_formats();
-    auto                 image = ItkImage::New();
-    ItkImage::RegionType region;
-    ItkImage::SpacingType spacing;
-    ItkImage::PointType   origin;
-    ItkImage::DirectionType direction;
-    for (unsigned int d = 0; d < 3; ++d)
-      {
-        region.SetSize(d, volume.size[d]);
-        spacing[d] = volume.spacing[d] / mm;
-        origin[d]  = volume.origin[d] / mm;
-        for (unsigned int e = 0; e < 3; ++e)
-          direction[d][e] = volume.direction[d][e];
-      }
-    image->SetRegions(region);
-    image->SetSpacing(spacing);
-    image->SetOrigin(origin);
-    image->SetDirection(direction);
-    image->Allocate();
-    std::copy(volume.values.begin(), volume.values.end(), image->GetBufferPointer());
+    const auto image = itk_image::to_itk(volume, volume.values);
     try
       {
         auto writer = itk::ImageFileWriter<ItkImage>::New();

@@ -48,23 +48,49 @@ namespace valsalva::image
     }
   } // namespace
 
+  std::size_t seed_voxel(const CTVolume &image, const Point<3> &seed, const std::string &entry)
+  {
+    const Point<3>              index = image.continuous_index(seed);
+    std::array<unsigned int, 3> voxel;
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        const long         r = std::lround(index[d]);
+        std::ostringstream s;
+        s << seed;
+        AssertThrow(r >= 0 && r < long(image.size[d]),
+                    ExcInvalidEntry(entry, s.str(), "it lies outside the image (cm, in the image's frame)"));
+        voxel[d] = r;
+      }
+    return image.linear_index(voxel[0], voxel[1], voxel[2]);
+  }
+
+  void keep_seed_component(LabelVolume &labels, const std::size_t seed)
+  {
+    AssertThrow(labels.labels[seed] != 0,
+                ExcSceneError("The segmented lumen lost its seed voxel (a level set that shrank away from it): "
+                              "lower the curvature weight or widen the intensity window"));
+    const auto &s = labels.size;
+    std::vector<std::uint8_t> kept(labels.labels.size(), 0);
+    flood(s, kept, seed, 1, [&](const std::size_t v) { return labels.labels[v] != 0; });
+    // Holes: background that cannot reach the border. Mark the border's background as 2.
+    for (unsigned int k = 0; k < s[2]; ++k)
+      for (unsigned int j = 0; j < s[1]; ++j)
+        for (unsigned int i = 0; i < s[0]; ++i)
+          {
+            const std::size_t v = i + std::size_t(s[0]) * (j + std::size_t(s[1]) * k);
+            if ((i == 0 || j == 0 || k == 0 || i + 1 == s[0] || j + 1 == s[1] || k + 1 == s[2]) && kept[v] == 0)
+              flood(s, kept, v, 2, [](const std::size_t) { return true; });
+          }
+    for (std::size_t v = 0; v < kept.size(); ++v)
+      labels.labels[v] = kept[v] != 2;
+  }
+
   LabelVolume segment_lumen(const CTVolume &image, const Point<3> &seed, const double lower, const double upper,
                             const std::string &entry)
   {
     AssertThrow(lower < upper, ExcInvalidEntry(entry + "/Intensity window", Utilities::to_string(lower) + " : " +
                                                  Utilities::to_string(upper), "the lower bound must be below the upper"));
-    const Point<3> index = image.continuous_index(seed);
-    std::array<unsigned int, 3> voxel;
-    for (unsigned int d = 0; d < 3; ++d)
-      {
-        const long r = std::lround(index[d]);
-        std::ostringstream s;
-        s << seed;
-        AssertThrow(r >= 0 && r < long(image.size[d]),
-                    ExcInvalidEntry(entry + "/Seed", s.str(), "it lies outside the image (cm, in the image's frame)"));
-        voxel[d] = r;
-      }
-    const std::size_t start = image.linear_index(voxel[0], voxel[1], voxel[2]);
+    const std::size_t start = seed_voxel(image, seed, entry + "/Seed");
     {
       std::ostringstream s;
       s << seed;
@@ -75,20 +101,10 @@ namespace valsalva::image
     }
     LabelVolume result;
     result.size = image.size;
-    result.labels.assign(image.n_voxels(), 0);
-    flood(image.size, result.labels, start, 1,
-          [&](const std::size_t v) { return image.values[v] >= lower && image.values[v] <= upper; });
-
-    // Holes: background that cannot reach the border. Mark the border's background as 2.
-    const auto &s = image.size;
-    for (unsigned int k = 0; k < s[2]; ++k)
-      for (unsigned int j = 0; j < s[1]; ++j)
-        for (unsigned int i = 0; i < s[0]; ++i)
-          if ((i == 0 || j == 0 || k == 0 || i + 1 == s[0] || j + 1 == s[1] || k + 1 == s[2]) &&
-              result.labels[image.linear_index(i, j, k)] == 0)
-            flood(s, result.labels, image.linear_index(i, j, k), 2, [](const std::size_t) { return true; });
-    for (auto &l : result.labels)
-      l = l == 2 ? 0 : 1;
+    result.labels.resize(image.n_voxels());
+    for (std::size_t v = 0; v < result.labels.size(); ++v)
+      result.labels[v] = image.values[v] >= lower && image.values[v] <= upper;
+    keep_seed_component(result, start);
     return result;
   }
 

@@ -104,8 +104,6 @@ subsection Checkpoints
       MPI_Barrier(MPI_COMM_WORLD);
   }
 
-  inline const char *yes_no(const bool b) { return b ? "yes" : "NO"; }
-
   /// Runs the valsalva program (a separate process) with @p arguments, its output to @p log;
   /// returns the wait status of system().
   inline int run_program(const std::string &arguments, const std::string &log, const std::string &environment = "")

@@ -25,6 +25,13 @@ namespace valsalva::image
   LabelVolume segment_lumen(const CTVolume &image, const dealii::Point<3> &seed, const double lower, const double upper,
                             const std::string &entry);
 
+  /// The linear index of the voxel that holds @p seed (cm); throws naming @p entry if none does.
+  std::size_t seed_voxel(const CTVolume &image, const dealii::Point<3> &seed, const std::string &entry);
+
+  /// Clean-up: keeps the component of @p labels connected to voxel @p seed (6-neighbours) and
+  /// fills every cavity it encloses (background that cannot reach the image border).
+  void keep_seed_component(LabelVolume &labels, const std::size_t seed);
+
   /// Dice coefficient 2 |A and B| / (|A| + |B|) of two label volumes of the same size.
   double dice(const LabelVolume &a, const LabelVolume &b);
 
