@@ -38,7 +38,10 @@ namespace valsalva::image
     filter->SetInput(itk_image::to_itk(image, image.values));
     filter->SetNumberOfIterations(iterations);
     filter->SetConductanceParameter(conductance);
-    filter->SetTimeStep(0.06); // in voxels (no image spacing): stable below 1 / 2^(N+1) = 0.0625 in 3D
+    // Stable below h / 2^(N+1) (h the smallest spacing, mm), and the curvature filter also
+    // asks for at most 1 / 2^(N+1) = 0.0625 whatever the spacing.
+    const double h = std::min({image.spacing[0], image.spacing[1], image.spacing[2]}) / itk_image::mm;
+    filter->SetTimeStep(std::min(0.06, 0.9 * h / 16));
     update(*filter, "the anisotropic diffusion");
     return itk_image::from_itk(*filter->GetOutput());
   }

@@ -4,6 +4,7 @@
 #include <valsalva/image/phantom.h>
 #include <valsalva/image/slice_pictures.h>
 #include <valsalva/io/mesh_files.h>
+#include <valsalva/io/output_files.h>
 #include <valsalva/scene/part_output.h>
 #include <valsalva/structure/fibres.h>
 #include <valsalva/structure/part.h>
@@ -72,6 +73,52 @@ namespace valsalva::image
       return {sum / n, worst};
     }
 
+    /// The wall's lumen-side vertices against the phantom's exact surface, below its bend.
+    std::pair<double, double> wall_to_phantom(const Triangulation<3> &wall)
+    {
+      const AorticRootPhantom phantom;
+      double                  sum = 0, worst = 0;
+      unsigned int            n   = 0;
+      for (const auto &face : wall.active_face_iterators())
+        if (face->at_boundary() && face->boundary_id() == wall_ids::lumen)
+          for (const unsigned int v : face->vertex_indices())
+            if (face->vertex(v)[2] >= phantom.annulus_z && face->vertex(v)[2] <= phantom.curvature_start)
+              {
+                const double e = phantom.radial_surface_distance(face->vertex(v));
+                sum += e;
+                worst = std::max(worst, e);
+                ++n;
+              }
+      return {sum / n, worst};
+    }
+
+    /// The numbers of summary.md for scripts (bench/).
+    void write_summary_json(const ModelReport &r, const std::string &file_name)
+    {
+      io::JsonObject seconds;
+      double         total = 0;
+      for (const auto &[name, value] : r.stage_seconds)
+        total += value;
+      seconds.set("total", total);
+      io::JsonObject json;
+      json.set("annulus_diameter", r.root.annulus_diameter)
+        .set("sinus_diameter", r.root.sinus_diameter)
+        .set("stj_diameter", r.root.stj_diameter)
+        .set("root_height", r.root.root_height)
+        .set("lumen_volume", r.root.lumen_volume)
+        .set("wall_cells", static_cast<long long>(r.wall_cells))
+        .set("min_scaled_jacobian", r.wall_quality.min_scaled_jacobian)
+        .set("wall_to_lumen_mean", r.wall_to_lumen_mean)
+        .set("wall_to_lumen_max", r.wall_to_lumen_max)
+        .set("wall_to_exact_mean", r.wall_to_exact_mean)
+        .set("wall_to_exact_max", r.wall_to_exact_max)
+        .set("leaflet_cells", static_cast<long long>(r.leaflet_cells))
+        .set("open_area_fraction", r.closure.open_area_fraction)
+        .set("leaflet_outside_depth", r.closure.outside_depth)
+        .set("wall_time", seconds);
+      json.write(file_name, MPI_COMM_SELF);
+    }
+
     void write_summary(const ModelReport &r, const ModelParameters &p, const RootLandmarks &l, const RootSections &root,
                        const std::string &file_name)
     {
@@ -91,7 +138,8 @@ namespace valsalva::image
           << "| centreline, inlet to outlet cut | " << m.centreline_length << " | |\n"
           << "| lumen volume between the cuts | " << m.lumen_volume << " cm^3 | |\n"
           << "| first sinus lobe | " << m.lobe_angle * 180 / numbers::PI << " deg | from e1 |\n\n"
-          << "Frame: annulus centre " << l.annulus_centre << ", axis " << l.axis() << ", e1 "
+          << "Meshes in the " << (p.root_frame ? "root's frame (origin at the annulus centre, z along the axis, x along e1)" : "image's LPS frame")
+          << ". Root frame: annulus centre " << l.annulus_centre << ", axis " << l.axis() << ", e1 "
           << root.annulus_section().e1 << " (image LPS frame, cm).\n\n"
           << "## Wall (Q1 hexahedra)\n\n"
           << "- " << r.wall_cells << " cells, " << r.wall_vertices << " vertices, volume " << r.wall_volume
@@ -100,7 +148,11 @@ namespace valsalva::image
           << r.wall_quality.inverted_cells << " (the worst cell at " << r.wall_quality.worst_cell_centre << ", "
           << (r.wall_quality.worst_cell_centre - l.annulus_centre) * l.axis() << " cm along the axis from the annulus)\n"
           << "- inner surface to the segmented lumen's boundary: mean " << r.wall_to_lumen_mean << " cm, max "
-          << r.wall_to_lumen_max << " cm (annulus to outlet; the inlet is a straight extension)\n"
+          << r.wall_to_lumen_max << " cm (annulus to outlet; the inlet is a straight extension)\n";
+      if (p.image_source == "phantom")
+        out << "- inner surface to the phantom's exact lumen surface (annulus to the bend): mean " << r.wall_to_exact_mean
+            << " cm, max " << r.wall_to_exact_max << " cm\n";
+      out
           << "- boundary ids: 1 inlet cut, 2 outlet cut, 3 lumen surface, 4 outer surface\n\n"
           << "## Leaflets (P2 tetrahedra, Poisson fibres)\n\n"
           << "- each " << r.leaflet_cells << " cells, " << r.leaflet_dofs << " DoFs\n"
@@ -139,7 +191,8 @@ namespace valsalva::image
     RootLandmarks landmarks;
     if (p.image_source == "phantom")
       {
-        const AorticRootPhantom phantom;
+        AorticRootPhantom phantom;
+        phantom.spacing          = p.phantom_voxel_size;
         image                    = phantom.make_volume();
         landmarks.annulus_centre = phantom.centre(phantom.annulus_z);
         landmarks.stj_centre     = phantom.centre(phantom.stj_z);
@@ -184,6 +237,8 @@ namespace valsalva::image
     const CTVolume distance = signed_distance(smooth, lumen);
     std::tie(report.wall_to_lumen_mean, report.wall_to_lumen_max) =
       wall_to_lumen(wall, distance, p.sections.rays.n_rays, p.wall_layers, root.annulus);
+    if (p.image_source == "phantom")
+      std::tie(report.wall_to_exact_mean, report.wall_to_exact_max) = wall_to_phantom(wall);
     stage("sections and wall mesh");
 
     // Leaflets.
@@ -191,10 +246,23 @@ namespace valsalva::image
     report.closure              = check_closure(root, leaflets, distance, p.leaflets.clearance);
     stage("leaflets");
 
-    // Files.
-    io::write_msh(wall, folder + "wall.msh");
-    io::write_vtu(wall, folder + "wall.vtu");
-    report.lumen_surface_area = io::write_stl(wall, {wall_ids::lumen}, "lumen", folder + "lumen.stl");
+    // Files, in the root's frame if asked: x along e1, z along the axis, origin at the annulus.
+    const LumenSection &frame = root.annulus_section();
+    auto to_output_frame = [&](Triangulation<3> &mesh) {
+      if (p.root_frame)
+        GridTools::transform(
+          [&](const Point<3> &x) {
+            const Tensor<1, 3> d = x - frame.centre;
+            return Point<3>(d * frame.e1, d * frame.e2, d * frame.normal);
+          },
+          mesh);
+    };
+    Triangulation<3> wall_out;
+    wall_out.copy_triangulation(wall);
+    to_output_frame(wall_out);
+    io::write_msh(wall_out, folder + "wall.msh");
+    io::write_vtu(wall_out, folder + "wall.vtu");
+    report.lumen_surface_area = io::write_stl(wall_out, {wall_ids::lumen}, "lumen", folder + "lumen.stl");
     report.files              = {"wall.msh", "wall.vtu", "lumen.stl"};
     {
       CTVolume labels = smooth;
@@ -206,8 +274,10 @@ namespace valsalva::image
     for (unsigned int k = 0; k < 3; ++k)
       {
         const std::string name = "leaflet-" + std::to_string(k + 1);
-        Triangulation<3>  tets;
-        GridGenerator::convert_hypercube_to_simplex_mesh(*leaflets.meshes[k], tets);
+        Triangulation<3>  hexes, tets;
+        hexes.copy_triangulation(*leaflets.meshes[k]);
+        to_output_frame(hexes);
+        GridGenerator::convert_hypercube_to_simplex_mesh(hexes, tets);
         io::write_msh(tets, folder + name + ".msh");
         // Read back as the simulator does: a P2 part with the Poisson fibres.
         structure::PartDiscretisation d;
@@ -242,7 +312,9 @@ namespace valsalva::image
         stage("pictures");
       }
     write_summary(report, p, landmarks, root, folder + "summary.md");
+    write_summary_json(report, folder + "summary.json");
     report.files.push_back("summary.md");
+    report.files.push_back("summary.json");
     return report;
   }
 } // namespace valsalva::image

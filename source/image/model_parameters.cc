@@ -18,6 +18,7 @@ namespace valsalva::image
                       "file: a CT image (NIfTI .nii/.nii.gz, NRRD, MetaImage .mha/.mhd, or a folder with one DICOM "
                       "series); phantom: the synthetic aortic root of the tests (landmarks known).");
     prm.declare_entry("File", "", Patterns::Anything(), "The CT image, relative to the working directory.");
+    prm.declare_entry("Phantom voxel size", "0.1", Patterns::Double(0), "cm, for Source = phantom.");
     prm.declare_entry("Region of interest margin", "5", Patterns::Double(0),
                       "cm: the image is cropped to the box around the landmarks plus this margin (0: the whole image).");
     prm.leave_subsection();
@@ -82,6 +83,10 @@ namespace valsalva::image
     prm.enter_subsection("Output");
     prm.declare_entry("Folder", "output/model", Patterns::Anything(), "Created if needed.");
     prm.declare_entry("Pictures", "true", Patterns::Bool(), "PNG slices of the model in the CT.");
+    prm.declare_entry("Frame", "root", Patterns::Selection("root|image"),
+                      "Coordinates of the written meshes: root (origin at the annulus centre, z along the root's "
+                      "axis toward the aorta, x along the sections' e1: the frame of a simulation box around the "
+                      "root) or image (the CT's LPS frame). cm either way.");
     prm.leave_subsection();
   }
 
@@ -113,6 +118,7 @@ namespace valsalva::image
     image_source  = prm.get("Source");
     image_file    = prm.get("File");
     region_margin = prm.get_double("Region of interest margin");
+    phantom_voxel_size = get_positive(prm, "Phantom voxel size", "Image");
     if (image_source == "file")
       check_readable_file("Image/File", image_file);
     prm.leave_subsection();
@@ -187,6 +193,7 @@ namespace valsalva::image
     prm.enter_subsection("Output");
     output_folder = prm.get("Folder");
     pictures      = prm.get_bool("Pictures");
+    root_frame    = prm.get("Frame") == "root";
     prm.leave_subsection();
   }
 

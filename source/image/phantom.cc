@@ -79,4 +79,9 @@ namespace valsalva::image
           }
     return v;
   }
+  double AorticRootPhantom::radial_surface_distance(const Point<3> &x) const
+  {
+    const Point<3> c = centre(x[2]);
+    return std::abs(std::hypot(x[0] - c[0], x[1] - c[1]) - radius(x[2], std::atan2(x[1] - c[1], x[0] - c[0])));
+  }
 } // namespace valsalva::image

@@ -44,6 +44,7 @@ namespace
     p.image_source  = "phantom";
     p.output_folder = folder;
     p.pictures      = false;
+    p.root_frame    = false; // the meshes in the phantom's own coordinates
     return p;
   }
 
@@ -123,26 +124,9 @@ int main(int argc, char **argv)
   out() << std::endl;
   out() << "wall: inverted cells " << hexahedral_quality(wall).inverted_cells << ", minimum scaled Jacobian positive: "
         << (hexahedral_quality(wall).min_scaled_jacobian > 0 ? "yes" : "NO") << std::endl;
-  double sum = 0, worst = 0;
-  unsigned int n = 0;
-  for (const auto &cell : wall.active_cell_iterators())
-    for (const auto &face : cell->face_iterators())
-      if (face->at_boundary() && face->boundary_id() == wall_ids::lumen)
-        for (const unsigned int v : face->vertex_indices())
-          {
-            const Point<3> x = face->vertex(v);
-            if (x[2] < phantom.annulus_z || x[2] > phantom.curvature_start)
-              continue;
-            const Point<3> c = phantom.centre(x[2]);
-            const double   e = std::abs(std::hypot(x[0] - c[0], x[1] - c[1]) -
-                                        phantom.radius(x[2], std::atan2(x[1] - c[1], x[0] - c[0])));
-            sum += e;
-            worst = std::max(worst, e);
-            ++n;
-          }
-  check_range("wall's inner surface to the exact lumen surface, mean (cm)", sum / n, 0, phantom.spacing / 3);
-  check_range("wall's inner surface to the exact lumen surface, max (cm)", worst, 0, phantom.spacing);
-  std::cerr << "wall to exact surface: mean " << sum / n << ", max " << worst << std::endl;
+  check_range("wall's inner surface to the exact lumen surface, mean (cm)", r.wall_to_exact_mean, 0, phantom.spacing / 3);
+  check_range("wall's inner surface to the exact lumen surface, max (cm)", r.wall_to_exact_max, 0, phantom.spacing);
+  std::cerr << "wall to exact surface: mean " << r.wall_to_exact_mean << ", max " << r.wall_to_exact_max << std::endl;
 
   check_range("closed valve: projected open area fraction", r.closure.open_area_fraction, 0, 0.01);
   {

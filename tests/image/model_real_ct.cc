@@ -7,13 +7,18 @@
 //  - the wall has no inverted cell (a positive minimum scaled Jacobian; must-show 3);
 //  - the leaflets close the orifice, projected open area below 1 % of it, and lie in the
 //    segmented lumen: no vertex more than half a voxel (0.075 cm) outside it (must-show 3);
+//  - in the root's frame, the inlet cut (boundary id 1 of wall.msh) is the plane z = -1 cm
+//    (1 cm below the annulus along the axis, as the model file asks);
 //  - every promised file is written: meshes (.msh, .vtu), the lumen surface (.stl), the
 //    lumen labels, the three PNG slices and the summary.
 #include "../tests.h"
 
 #include <valsalva/image/model_builder.h>
 
+#include <deal.II/grid/grid_in.h>
+
 #include <filesystem>
+#include <fstream>
 
 using namespace valsalva::testing;
 using namespace valsalva::image;
@@ -44,6 +49,18 @@ int main(int argc, char **argv)
   check_range("leaflets: deepest vertex outside the segmented lumen (cm)", r.closure.outside_depth, 0, 0.075);
   std::cerr << "leaflet vertices inside " << r.closure.inside_fraction << ", outside depth " << r.closure.outside_depth
             << ", open area " << r.closure.open_area_fraction << std::endl;
+  {
+    dealii::Triangulation<3> wall;
+    dealii::GridIn<3>        in(wall);
+    std::ifstream            file(p.output_folder + "/wall.msh");
+    in.read_msh(file);
+    double off_plane = 0;
+    for (const auto &face : wall.active_face_iterators())
+      if (face->at_boundary() && face->boundary_id() == wall_ids::inlet)
+        for (const unsigned int v : face->vertex_indices())
+          off_plane = std::max(off_plane, std::abs(face->vertex(v)[2] + p.sections.inlet_length));
+    check_range("wall.msh: inlet cut's distance from the plane z = -1 cm", off_plane, 0, 1e-9);
+  }
   bool all = true;
   for (const std::string f : {"wall.msh", "wall.vtu", "lumen.stl", "lumen.nii.gz", "leaflet-1.msh", "leaflet-2.msh",
                               "leaflet-3.msh", "leaflet-1.pvd", "model-axial.png", "model-coronal.png",

@@ -26,6 +26,7 @@ namespace valsalva::image
     std::string image_source = "file"; ///< file or phantom (the synthetic root, for tests)
     std::string image_file;
     double      region_margin = 5; ///< cm around the landmarks; 0: the whole image
+    double      phantom_voxel_size = 0.1; ///< cm, for Source = phantom
 
     unsigned int smoothing_iterations = 5;
     double       smoothing_conductance = 1;
@@ -44,6 +45,7 @@ namespace valsalva::image
 
     std::string output_folder = "output/model";
     bool        pictures      = true;
+    bool        root_frame    = true; ///< meshes written in the root's frame (else the image's)
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);
@@ -57,6 +59,8 @@ namespace valsalva::image
     RootMeasurements                     root;
     MeshQuality                          wall_quality;
     double                               wall_to_lumen_mean = 0, wall_to_lumen_max = 0; ///< cm, root and aorta
+    /// For the phantom: the wall's inner surface to the exact lumen surface below the bend, cm.
+    double                               wall_to_exact_mean = 0, wall_to_exact_max = 0;
     unsigned int                         wall_cells = 0, wall_vertices = 0;
     unsigned int                         leaflet_cells = 0, leaflet_dofs = 0; ///< each leaflet, P2 tetrahedra
     ClosureCheck                         closure;

@@ -28,6 +28,9 @@ namespace valsalva::image
     /// The lumen's radius at height @p z in direction @p theta around the centreline.
     double radius(const double z, const double theta) const;
     dealii::Point<3> centre(const double z) const;
+    /// The distance of @p x from the lumen's surface, measured radially from the centreline in
+    /// the plane z = x[2] (exact where the centreline is straight: below curvature_start).
+    double radial_surface_distance(const dealii::Point<3> &x) const;
     /// The exact lumen area of the slice at height @p z (numerical quadrature over theta).
     double area(const double z) const;
     CTVolume make_volume() const;

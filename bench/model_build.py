@@ -1,0 +1,122 @@
+#!/usr/bin/python3
+"""The model build (valsalva-model): what it produces from the shared CT, and what its
+resolution knobs cost against what they gain.
+
+ 1. prm/model/aortic_root_ct.prm on data/ct/: diameters against the published ones, mesh
+    quality, closure, wall time; copies the three PNG slices to doc/model-*.png.
+ 2. The synthetic phantom (prm/model/phantom.prm), whose lumen is known exactly:
+    a. the wall's resolution (cells around x cell length), voxel size 1 mm;
+    b. the image's voxel size, wall 48 x 0.15 cm.
+    Error: the wall's inner surface against the exact lumen surface (mean, max) and the
+    diameters against the analytic ones; cost: the build's wall time.
+Writes doc/model-cost.md and doc/model-cost.png.
+
+    bench/model_build.py   (from the repository root, after scripts/setup)
+"""
+import json
+import platform
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+ROOT = Path(__file__).resolve().parent.parent
+MODEL = ROOT / "build" / "app" / "valsalva-model"
+WORK = ROOT / "output" / "bench_model"
+# The phantom's analytic diameters: annulus (circle), sinuses (max over z of r(z,0) + r(z,pi),
+# printed by tests/image/model_phantom), STJ (circle).
+EXACT = {"annulus_diameter": 2.7, "sinus_diameter": 3.4002, "stj_diameter": 3.4}
+PUBLISHED = {"annulus_diameter": 2.7, "sinus_diameter": 3.5, "stj_diameter": 3.4}
+
+
+def build(tag, base, edits):
+    text = (ROOT / base).read_text()
+    text = re.sub(r"set Folder *=.*", f"set Folder = {WORK / tag}", text)
+    for section, entry, value in edits:
+        text += f"subsection {section}\n  set {entry} = {value}\nend\n"
+    prm = WORK / f"{tag}.prm"
+    prm.write_text(text)
+    subprocess.run([str(MODEL), str(prm)], check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+    return json.loads((WORK / tag / "summary.json").read_text())
+
+
+def diameter_error(s, reference):
+    return max(abs(s[k] / reference[k] - 1) for k in reference)
+
+
+def main():
+    WORK.mkdir(parents=True, exist_ok=True)
+    ct = build("ct", "prm/model/aortic_root_ct.prm", [])
+    for view in ("axial", "coronal", "sagittal"):
+        shutil.copy(WORK / "ct" / f"model-{view}.png", ROOT / "doc" / f"model-{view}.png")
+
+    walls = []
+    for around, length in ((24, 0.3), (48, 0.15), (96, 0.075), (192, 0.0375)):
+        s = build(f"wall-{around}", "prm/model/phantom.prm",
+                  [("Wall", "Cells around", around), ("Wall", "Cell length", length), ("Output", "Pictures", "false")])
+        walls.append((around, length, s))
+    voxels = []
+    for size in (0.2, 0.1, 0.05):
+        s = build(f"voxel-{size}", "prm/model/phantom.prm",
+                  [("Image", "Phantom voxel size", size), ("Output", "Pictures", "false")])
+        voxels.append((size, s))
+
+    lines = ["# The model build: results and cost", "",
+             f"`bench/model_build.py` on {platform.node()} ({platform.processor() or platform.machine()}, one "
+             "process, Release build). Times are the builds' own (summary.json), each a separate run of "
+             "`valsalva-model` in this invocation.", "",
+             "## The shared CT (prm/model/aortic_root_ct.prm)", "",
+             "| | annulus | sinuses | STJ |", "|---|---|---|---|",
+             f"| this build (cm) | {ct['annulus_diameter']:.2f} | {ct['sinus_diameter']:.2f} | {ct['stj_diameter']:.2f} |",
+             "| published (cm) | 2.7 | 3.5 | 3.4 |",
+             "| difference | " + " | ".join(f"{100 * (ct[k] / PUBLISHED[k] - 1):+.1f} %" for k in PUBLISHED) + " |", "",
+             f"Wall {ct['wall_cells']} hexahedra, minimum scaled Jacobian {ct['min_scaled_jacobian']:.3f}; inner surface "
+             f"to the segmented lumen's boundary mean {ct['wall_to_lumen_mean']:.3f} cm, max {ct['wall_to_lumen_max']:.3f} "
+             f"cm; leaflets 3 x {ct['leaflet_cells']} P2 tetrahedra, closed open area "
+             f"{100 * ct['open_area_fraction']:.2f} %, no leaflet vertex more than {ct['leaflet_outside_depth']:.3f} cm "
+             f"outside the segmented lumen. **Whole build: {ct['wall_time']['total']:.1f} s.**", "",
+             "## The phantom: wall resolution (voxel 1 mm)", "",
+             "| cells around x length (cm) | wall cells | inner surface to exact: mean (cm) | max (cm) | "
+             "worst diameter error | min scaled Jacobian | build s |", "|---|---|---|---|---|---|---|"]
+    for around, length, s in walls:
+        lines.append(f"| {around} x {length} | {s['wall_cells']} | {s['wall_to_exact_mean']:.4f} | "
+                     f"{s['wall_to_exact_max']:.4f} | {100 * diameter_error(s, EXACT):.1f} % | "
+                     f"{s['min_scaled_jacobian']:.3f} | {s['wall_time']['total']:.1f} |")
+    lines += ["", "## The phantom: voxel size (wall 48 x 0.15 cm)", "",
+              "| voxel (cm) | inner surface to exact: mean (cm) | max (cm) | annulus | sinuses | STJ | build s |",
+              "|---|---|---|---|---|---|---|"]
+    for size, s in voxels:
+        lines.append(f"| {size} | {s['wall_to_exact_mean']:.4f} | {s['wall_to_exact_max']:.4f} | "
+                     + " | ".join(f"{100 * (s[k] / EXACT[k] - 1):+.1f} %" for k in EXACT)
+                     + f" | {s['wall_time']['total']:.1f} |")
+    lines += ["", "![error against wall time](model-cost.png)", "",
+              "Reading: the wall's error is set by the sections' spacing and the number of rays until it "
+              "reaches the segmentation's own error (a fraction of a voxel); past that, finer walls cost "
+              "time and cells (and fluid resolution to resolve them) for nothing. The image's voxel size "
+              "sets the diameters' accuracy."]
+    (ROOT / "doc" / "model-cost.md").write_text("\n".join(lines) + "\n")
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.loglog([s["wall_time"]["total"] for _, _, s in walls], [s["wall_to_exact_mean"] for _, _, s in walls], "o-",
+              label="wall resolution (1 mm voxels)")
+    ax.loglog([s["wall_time"]["total"] for _, s in voxels], [s["wall_to_exact_mean"] for _, s in voxels], "s-",
+              label="voxel size (wall 48 x 0.15)")
+    for around, length, s in walls:
+        ax.annotate(f"{around}", (s["wall_time"]["total"], s["wall_to_exact_mean"]))
+    for size, s in voxels:
+        ax.annotate(f"{size} cm", (s["wall_time"]["total"], s["wall_to_exact_mean"]))
+    ax.set_xlabel("build wall time (s)")
+    ax.set_ylabel("mean |wall - exact lumen surface| (cm)")
+    ax.legend()
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(ROOT / "doc" / "model-cost.png", dpi=100)
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
