@@ -118,17 +118,6 @@ namespace valsalva::image
   void write_ct_volume(const CTVolume &volume, const std::string &file_name)
   {
     register_formats();
-    const auto image = itk_image::to_itk(volume, volume.values);
-    try
-      {
-        auto writer = itk::ImageFileWriter<ItkImage>::New();
-        writer->SetFileName(file_name);
-        writer->SetInput(image);
-        writer->Update();
-      }
-    catch (const itk::ExceptionObject &e)
-      {
-        AssertThrow(false, ExcSceneError("Cannot write the image <" + file_name + ">: " + e.GetDescription()));
-      }
+    itk_image::write<ItkImage>(itk_image::to_itk(volume, volume.values), file_name, "image");
   }
 } // namespace valsalva::image

@@ -3,7 +3,10 @@
 // public headers). ITK works in mm, Valsalva in cm.
 #include <valsalva/image/ct_volume.h>
 
+#include <valsalva/base/exceptions.h>
+
 #include <itkImage.h>
+#include <itkImageFileWriter.h>
 
 namespace valsalva::image::itk_image
 {
@@ -50,5 +53,22 @@ namespace valsalva::image::itk_image
     image->Allocate();
     std::copy(values.begin(), values.end(), image->GetBufferPointer());
     return image;
+  }
+
+  /// Writes @p image (format from the file name's extension); throws naming @p what and the file.
+  template <typename Image>
+  inline void write(const typename Image::Pointer &image, const std::string &file_name, const std::string &what)
+  {
+    try
+      {
+        auto writer = itk::ImageFileWriter<Image>::New();
+        writer->SetFileName(file_name);
+        writer->SetInput(image);
+        writer->Update();
+      }
+    catch (const itk::ExceptionObject &e)
+      {
+        AssertThrow(false, ExcSceneError("Cannot write the " + what + " <" + file_name + ">: " + e.GetDescription()));
+      }
   }
 } // namespace valsalva::image::itk_image

@@ -40,11 +40,7 @@ namespace valsalva::image
       }
     catch (dealii::ExceptionBase &e)
       {
-        std::ostringstream message;
-        e.print_info(message);
-        std::string text = message.str();
-        text.erase(0, text.find_first_not_of(" \n"));
-        err << "valsalva-model: error: " << text << std::endl;
+        err << "valsalva-model: error: " << user_message(e) << std::endl;
         return 1;
       }
     catch (std::exception &e)

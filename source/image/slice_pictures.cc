@@ -1,8 +1,8 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/image/slice_pictures.h>
 
-#include <itkImage.h>
-#include <itkImageFileWriter.h>
+#include "itk_image.h"
+
 #include <itkPNGImageIOFactory.h>
 #include <itkRGBPixel.h>
 
@@ -106,17 +106,7 @@ namespace valsalva::image
               picture->SetPixel({{long(x), long(y)}}, rgb);
             }
         const std::string file = prefix + "-" + names[fixed] + ".png";
-        try
-          {
-            auto writer = itk::ImageFileWriter<Picture>::New();
-            writer->SetFileName(file);
-            writer->SetInput(picture);
-            writer->Update();
-          }
-        catch (const itk::ExceptionObject &e)
-          {
-            AssertThrow(false, ExcSceneError("Cannot write the picture <" + file + ">: " + e.GetDescription()));
-          }
+        itk_image::write<Picture>(picture, file, "picture");
         files.push_back(file);
       }
     return files;

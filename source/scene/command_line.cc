@@ -113,13 +113,7 @@ namespace valsalva
     catch (ExceptionBase &e)
       {
         if (root)
-          {
-            std::ostringstream message;
-            e.print_info(message);
-            std::string text = message.str();
-            text.erase(0, text.find_first_not_of(" \n"));
-            err << "valsalva: error: " << text << std::endl;
-          }
+          err << "valsalva: error: " << user_message(e) << std::endl;
         return 1;
       }
     catch (std::exception &e)

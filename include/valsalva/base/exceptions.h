@@ -5,10 +5,21 @@
  */
 #include <deal.II/base/exceptions.h>
 
+#include <sstream>
 #include <string>
 
 namespace valsalva
 {
+  /// The message of @p e as the programs print it: print_info's text without leading blanks.
+  inline std::string user_message(const dealii::ExceptionBase &e)
+  {
+    std::ostringstream message;
+    e.print_info(message);
+    std::string text = message.str();
+    text.erase(0, text.find_first_not_of(" \n"));
+    return text;
+  }
+
   DeclException3(ExcInvalidEntry,
                  std::string,
                  std::string,
