@@ -84,11 +84,10 @@ namespace
     return d;
   }
 
-  double force_norm(const structure::Part<3> &part, const structure::ElasticForces<3> &forces,
+  double force_norm(structure::Part<3> &part, const structure::ElasticForces<3> &forces,
                     const TrilinosWrappers::MPI::Vector &d, TrilinosWrappers::MPI::Vector &f)
   {
-    auto &mutable_part = const_cast<structure::Part<3> &>(part);
-    mutable_part.set_displacement(d);
+    part.set_displacement(d);
     forces.nodal_forces(part.displacement(), part.velocity(), f);
     return f.l2_norm();
   }
@@ -122,8 +121,9 @@ int main(int argc, char **argv)
   for (const auto id : wall.get_boundary_ids())
     out() << " " << id;
   out() << std::endl;
-  out() << "wall: inverted cells " << hexahedral_quality(wall).inverted_cells << ", minimum scaled Jacobian positive: "
-        << (hexahedral_quality(wall).min_scaled_jacobian > 0 ? "yes" : "NO") << std::endl;
+  const MeshQuality quality = hexahedral_quality(wall);
+  out() << "wall: inverted cells " << quality.inverted_cells << ", minimum scaled Jacobian positive: "
+        << yes_no(quality.min_scaled_jacobian > 0) << std::endl;
   check_range("wall's inner surface to the exact lumen surface, mean (cm)", r.wall_to_exact_mean, 0, phantom.spacing / 3);
   check_range("wall's inner surface to the exact lumen surface, max (cm)", r.wall_to_exact_max, 0, phantom.spacing);
   std::cerr << "wall to exact surface: mean " << r.wall_to_exact_mean << ", max " << r.wall_to_exact_max << std::endl;
