@@ -3,6 +3,7 @@
 #include <valsalva/scene/command_line.h>
 #include <valsalva/scene/fluid_simulation.h>
 #include <valsalva/scene/scene.h>
+#include <valsalva/scene/scene_model.h>
 #include <valsalva/scene/structure_simulation.h>
 
 #include <deal.II/base/mpi.h>
@@ -106,7 +107,9 @@ namespace valsalva
         AssertThrow(arguments.size() == (dry_run ? 2u : restart ? 3u : 1u) && arguments.back()[0] != '-',
                     ExcSceneError("Unexpected arguments.\n" + std::string(usage)));
         const std::string restart_directory = restart ? arguments[1] : "";
-        Scene             scene(arguments.back());
+        // The model's meshes must exist before the scene's entries are checked (they name them).
+        build_scene_model_if_missing(scene_model_file(arguments.back()), comm, out);
+        Scene scene(arguments.back());
         return scene.parameters().dimension == 2 ? run_scene<2>(scene, dry_run, restart_directory, out, comm) :
                                                    run_scene<3>(scene, dry_run, restart_directory, out, comm);
       }

@@ -47,6 +47,12 @@ namespace valsalva
                       Patterns::Anything(),
                       "Folder for all results (created if needed), relative to the working directory.");
     prm.declare_entry("Description", "", Patterns::Anything(), "Free text, copied to summary.json.");
+    prm.declare_entry("Model",
+                      "",
+                      Patterns::Anything(),
+                      "A valsalva-model parameter file (e.g. prm/model/aortic_root_ct.prm) whose meshes the "
+                      "parts read: the scene builds the model first (a few seconds) when its output folder "
+                      "has no summary.json. Empty: the scene reads no model.");
     prm.leave_subsection();
 
     prm.enter_subsection("Time stepping");
@@ -75,6 +81,7 @@ namespace valsalva
     dimension        = prm.get_integer("Dimension");
     output_directory = prm.get("Output directory");
     description      = prm.get("Description");
+    model_file       = prm.get("Model");
     effects.clear();
     for (const auto &e : split_and_trim(prm.get("Effects"), ','))
       effects.insert(e);

@@ -67,6 +67,18 @@ namespace valsalva::structure
         }
       return law.energy(F3, frame) * dx;
     }
+
+    /// Whether the tether acts in @p cell: everywhere, or in the elements on its boundary ids.
+    template <typename Cell>
+    bool is_tethered(const PartBoundaryConditions &conditions, const Cell &cell)
+    {
+      if (conditions.tether_ids.empty())
+        return true;
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && conditions.tether_ids.count(cell->face(f)->boundary_id()))
+          return true;
+      return false;
+    }
   } // namespace
 
   template <int dim>
@@ -164,7 +176,7 @@ namespace valsalva::structure
                     energy += add_stress_terms<dim>(*material.volumetric, deformation_gradient<dim>(grad_d_reduced[q]),
                                                     no_fibres, reduced, q, component, local_r, K);
                 }
-              if (kappa > 0 || eta > 0)
+              if ((kappa > 0 || eta > 0) && is_tethered(conditions_, cell))
                 {
                   fe_values.get_function_values(d, d_values);
                   fe_values.get_function_values(U, U_values);

@@ -20,6 +20,10 @@ namespace valsalva::structure
                       "kappa of the tether force kappa (X - chi) per reference volume, kPa/cm "
                       "(0: no tether).");
     prm.declare_entry("Damping", "0", Patterns::Double(), "eta of the tether term -eta U, kPa s/cm.");
+    prm.declare_entry("Boundary ids", "", Patterns::Anything(),
+                      "Empty: the tether acts in the whole part (the vessel wall). Otherwise only in the "
+                      "elements with a face on these boundary ids: an anchor, e.g. a leaflet's attachment "
+                      "and commissure ends held by the wall in a coupled scene.");
     prm.leave_subsection();
     for (const auto id : ids)
       {
@@ -46,6 +50,8 @@ namespace valsalva::structure
     prm.enter_subsection("Tether");
     tether_stiffness = get_positive(prm, "Stiffness", path + "/Tether", true) * units::kPa;
     tether_damping   = get_positive(prm, "Damping", path + "/Tether", true) * units::kPa;
+    for (const auto id : parse_boundary_ids(path + "/Tether/Boundary ids", prm.get("Boundary ids")))
+      tether_ids.insert(id);
     prm.leave_subsection();
     for (const auto id : parse_boundary_ids(path + "/Boundary ids", prm.get("Boundary ids")))
       {
@@ -80,16 +86,18 @@ namespace valsalva::structure
 
   void PartBoundaryConditions::check_against_mesh(const std::set<types::boundary_id> &mesh_ids, const std::string &path) const
   {
+    const auto check = [&](const std::string &entry, const types::boundary_id id) {
+      AssertThrow(mesh_ids.count(id),
+                  ExcInvalidEntry(path + "/" + entry, std::to_string(id),
+                                  "the part's mesh has no boundary id " + std::to_string(id) + "; its ids are " +
+                                    format_boundary_ids(mesh_ids)));
+    };
     for (const auto &[id, c] : conditions)
-      AssertThrow(mesh_ids.count(id),
-                  ExcInvalidEntry(path + "/Boundary ids", std::to_string(id),
-                                  "the part's mesh has no boundary id " + std::to_string(id) + "; its ids are " +
-                                    format_boundary_ids(mesh_ids)));
+      check("Boundary ids", id);
     for (const auto id : report_ids)
-      AssertThrow(mesh_ids.count(id),
-                  ExcInvalidEntry(path + "/Report boundary ids", std::to_string(id),
-                                  "the part's mesh has no boundary id " + std::to_string(id) + "; its ids are " +
-                                    format_boundary_ids(mesh_ids)));
+      check("Report boundary ids", id);
+    for (const auto id : tether_ids)
+      check("Tether/Boundary ids", id);
   }
 
   std::set<types::boundary_id> PartBoundaryConditions::ids_of_type(const std::string &type) const

@@ -35,8 +35,10 @@ namespace valsalva::structure
                       "A load step that fails is retried with half the increment, at most this many times.");
     prm.declare_entry("Line search", "true", Patterns::Bool(),
                       "Halve a Newton step (up to 6 times) that would invert an element.");
-    prm.declare_entry("Linear solver", "direct", Patterns::Selection("direct|iterative"),
-                      "direct: sparse LU (Amesos KLU); iterative: GMRES with algebraic multigrid.");
+    prm.declare_entry("Linear solver", "direct", Patterns::Selection("direct|klu|iterative"),
+                      "direct: multifrontal sparse LU (MUMPS through Amesos; parallel, fast on 3D meshes); "
+                      "klu: sparse LU (Amesos KLU; serial, slow on 3D P2 meshes); iterative: GMRES with "
+                      "algebraic multigrid (fails on thin leaflets).");
   }
 
   void QuasiStaticParameters::parse_parameters(ParameterHandler &prm, const std::string &)
@@ -156,10 +158,11 @@ namespace valsalva::structure
   void QuasiStaticSolver<dim>::solve_linear(const TrilinosWrappers::SparseMatrix &K, TrilinosWrappers::MPI::Vector &x,
                                             const TrilinosWrappers::MPI::Vector &b) const
   {
-    if (parameters_.linear_solver == "direct")
+    if (parameters_.linear_solver != "iterative")
       {
         SolverControl                  control(1, 0);
-        TrilinosWrappers::SolverDirect solver(control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+        const std::string              package = parameters_.linear_solver == "klu" ? "Amesos_Klu" : "Amesos_Mumps";
+        TrilinosWrappers::SolverDirect solver(control, TrilinosWrappers::SolverDirect::AdditionalData(false, package));
         solver.solve(K, x, b);
         return;
       }

@@ -19,6 +19,7 @@
 //    tethered wall (Q1, neo-Hookean) a rigid translation gives the total tether force
 //    -kappa |V| a exactly;
 //  - bad model files stop with messages that name the entry (spelling, range, missing file).
+#include "../part_helpers.h"
 #include "../tests.h"
 
 #include <valsalva/base/units.h>
@@ -46,42 +47,6 @@ namespace
     p.pictures      = false;
     p.root_frame    = false; // the meshes in the phantom's own coordinates
     return p;
-  }
-
-  /// The sum over the part's DoFs of each component of @p f.
-  Tensor<1, 3> total(const structure::Part<3> &part, const TrilinosWrappers::MPI::Vector &f)
-  {
-    Tensor<1, 3>                         sum;
-    std::vector<types::global_dof_index> dofs(part.fe().n_dofs_per_cell());
-    std::vector<bool>                    seen(part.n_dofs(), false);
-    for (const auto &cell : part.dof_handler().active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < dofs.size(); ++i)
-            if (part.locally_owned_dofs().is_element(dofs[i]) && !seen[dofs[i]])
-              {
-                seen[dofs[i]] = true;
-                sum[part.fe().system_to_component_index(i).first] += f[dofs[i]];
-              }
-        }
-    return sum;
-  }
-
-  TrilinosWrappers::MPI::Vector translation(const structure::Part<3> &part, const Tensor<1, 3> &a)
-  {
-    auto                                 d = part.make_vector();
-    std::vector<types::global_dof_index> dofs(part.fe().n_dofs_per_cell());
-    for (const auto &cell : part.dof_handler().active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < dofs.size(); ++i)
-            if (part.locally_owned_dofs().is_element(dofs[i]))
-              d[dofs[i]] = a[part.fe().system_to_component_index(i).first];
-        }
-    d.compress(VectorOperation::insert);
-    return d;
   }
 
   double force_norm(structure::Part<3> &part, const structure::ElasticForces<3> &forces,
@@ -160,7 +125,7 @@ int main(int argc, char **argv)
     const structure::ElasticForces<3>       forces(leaflet, materials, fibres, none);
     auto                                    f = leaflet.make_vector();
     // The scale: forces of a 10 % uniaxial stretch along x (isochoric laws see no dilation).
-    auto stretch = translation(leaflet, Tensor<1, 3>());
+    auto stretch = rigid_translation<3>(leaflet, Tensor<1, 3>());
     {
       const auto x = leaflet.current_positions();
       for (const auto i : leaflet.locally_owned_dofs())
@@ -179,7 +144,7 @@ int main(int argc, char **argv)
     const double scale = force_norm(leaflet, forces, stretch, f);
     check_range("leaflet: |f| at rest / |f| at a 10 % uniaxial stretch", force_norm(leaflet, forces, leaflet.make_vector(), f) / scale, 0, 1e-10);
     check_range("leaflet: |f| after a rigid translation / |f| at a 10 % uniaxial stretch",
-                force_norm(leaflet, forces, translation(leaflet, Tensor<1, 3>({0.1, -0.2, 0.05})), f) / scale, 0, 1e-9);
+                force_norm(leaflet, forces, rigid_translation<3>(leaflet, Tensor<1, 3>({0.1, -0.2, 0.05})), f) / scale, 0, 1e-9);
   }
   {
     structure::PartDiscretisation d;
@@ -197,10 +162,10 @@ int main(int argc, char **argv)
     const structure::ElasticForces<3> forces(part, materials, fibres, tethers);
     auto               f = part.make_vector();
     const Tensor<1, 3> a({0.01, 0.02, -0.03});
-    force_norm(part, forces, translation(part, a), f);
+    force_norm(part, forces, rigid_translation<3>(part, a), f);
     const Tensor<1, 3> expected = -tethers.tether_stiffness * part.reference_volume() * a;
     check_range("tethered wall: total force after a rigid translation, |F - (-kappa V a)| / |kappa V a|",
-                (total(part, f) - expected).norm() / expected.norm(), 0, 1e-9);
+                (total_force<3>(part, f) - expected).norm() / expected.norm(), 0, 1e-9);
   }
 
   // Bad input names the entry.

@@ -29,6 +29,7 @@ namespace valsalva
     std::set<std::string> effects;
     std::string           output_directory;
     std::string           description;
+    std::string           model_file; ///< valsalva-model file built first if its output is missing
 
     bool         steady     = false;
     double       time_step  = 0;

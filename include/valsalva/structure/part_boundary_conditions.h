@@ -34,6 +34,7 @@ namespace valsalva::structure
     std::vector<dealii::types::boundary_id>                    report_ids; ///< reaction forces reported
     double tether_stiffness = 0; ///< kappa, dyn/cm^4
     double tether_damping   = 0; ///< eta, dyn s/cm^4
+    std::set<dealii::types::boundary_id> tether_ids; ///< empty: tether everywhere; else elements on these faces
 
     static void declare_parameters(dealii::ParameterHandler &prm, const std::vector<dealii::types::boundary_id> &ids);
     /// Reads the "Boundary ids" entry only (first parse pass).

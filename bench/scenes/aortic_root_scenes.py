@@ -1,0 +1,209 @@
+"""Writes prm/aortic_root.prm and prm/aortic_root_demo.prm (one source for their shared blocks).
+Run from the top folder: /usr/bin/python3 bench/scenes/aortic_root_scenes.py"""
+import sys
+
+def leaflet(k, kernel="IB_6"):
+    return f'''  subsection Part leaflet-{k}
+    set Element = P2
+    subsection Mesh
+      set Source = file
+      set File   = output/model/aortic_root_ct/leaflet-{k}.msh
+    end
+    set Material ids = 0
+    subsection Material 0
+      set Law                     = Driessen
+      set Parameter set           = fresh
+      set Matrix subtraction      = stress-free
+      set Volumetric penalty beta = 1000
+    end
+    subsection Fibres
+      set Source               = Poisson
+      set Attachment ids       = 1
+      set Free edge ids        = 2
+      set Ventricular face ids = 3
+      set Aortic face ids      = 4
+    end
+    subsection Boundary conditions
+      # Anchored to the wall: the tether acts in the elements along the attachment (1) and at
+      # the commissure ends (5); the rest of the leaflet moves with the blood.
+      subsection Tether
+        set Stiffness    = TETHER
+        set Boundary ids = 1, 5
+      end
+    end
+  end
+'''
+
+def scene(out, description, coarse, level, dt, end, output_interval, progress, header, kappa_wall, kappa_leaflet,
+          wall_c, regions_level, minimum_points=0, start=0):
+    h = 5.5 / coarse
+    inlet = h * (2 if coarse == 16 else 1)  # half side of the inlet square, inside the annulus (r 1.35)
+    nz = 2 * coarse
+    return header + f'''subsection Scene
+  set Dimension        = 3
+  set Effects          = fluid, structure, coupling, circulation
+  set Model            = prm/model/aortic_root_ct.prm
+  set Output directory = {out}
+  set Description      = {description}
+end
+
+subsection Time stepping
+  set Mode      = unsteady
+  set Time step  = {dt}
+  set Start time = {start}
+  set End time   = {end}
+end
+
+subsection Output
+  set Field output interval = {output_interval}
+  set Progress interval     = {progress}
+end
+
+subsection Checkpoints
+  set Interval (minutes) = 60
+end
+
+subsection Fluid
+  # Blood: rho 1 g/cm^3, mu 4 cP.
+  set Density                = 1
+  set Viscosity              = 0.04
+  set Velocity degree        = 2
+  set Grad-div stabilization = 1
+  subsection Mesh
+    # The paper's 5.5 x 5.5 x 11 cm box in the model's root frame (annulus centre at the
+    # origin, z along the root's axis; the wall's inlet cut is the plane z = -1).
+    set Generator           = subdivided_hyper_rectangle
+    set Generator arguments = {coarse}, {coarse}, {nz} : -2.75, -2.75, -1 : 2.75, 2.75, 10 : true
+    # The inlet: the square of coarse faces centred in the wall's inlet cut (inside its inner
+    # radius of 1.35 cm), id 6; the rest of the bottom face is a wall.
+    set Boundary id regions = 6 : -{inlet}, -{inlet}, -1.01 : {inlet}, {inlet}, -0.99
+    set Global refinements  = 0
+  end
+  subsection Boundary conditions
+    # colorize: 0/1 x = -+2.75, 2/3 y = -+2.75, 4/5 z = -1 and 10.
+    set Boundary ids = 0, 1, 2, 3, 4, 5, 6
+    subsection Boundary 0
+      set Type = no-slip
+    end
+    subsection Boundary 1
+      set Type = no-slip
+    end
+    subsection Boundary 2
+      set Type = no-slip
+    end
+    subsection Boundary 3
+      set Type = no-slip
+    end
+    subsection Boundary 4
+      set Type = no-slip
+    end
+    subsection Boundary 5
+      set Type                   = circulation
+      set Tangential velocity    = zero
+      set Backflow stabilization = 1
+    end
+    subsection Boundary 6
+      set Type                   = circulation
+      set Tangential velocity    = zero
+      set Backflow stabilization = 1
+    end
+  end
+end
+
+subsection Adaptive refinement
+  # The root and the ascending aorta at the finest level (the paper's effective grid), the
+  # far field of the box coarser.
+  set Enabled       = {'true' if regions_level > 0 else 'false'}
+  set Indicator     = none
+  set Maximum level = {regions_level}
+  set Regions       = -2.25, -2.25, -1 : 2.25, 2.25, 4.5
+end
+
+subsection Circulation
+  set Coupling       = implicit
+  set Cycle duration = 0.8
+  set Boundary ids   = 5, 6
+  subsection Boundary 6
+    # P_in = P_LV(t) - R_src Q_in, R_src = 0.05 mmHg s/ml (the paper).
+    set Model             = source
+    set Waveform type     = table
+    set Waveform file     = data/circulation/lv_pressure_idealized.csv
+    set Interpolation     = monotone-cubic
+    set Source resistance = 0.05
+  end
+  subsection Boundary 5
+    # Stergiopulos' three-element Windkessel, type A (the paper).
+    set Model                     = windkessel
+    set Characteristic resistance = 0.033
+    set Peripheral resistance     = 0.79
+    set Compliance                = 1.75
+    set Initial pressure          = 80
+  end
+end
+
+subsection Structure
+  set Parts = wall, leaflet-1, leaflet-2, leaflet-3
+  subsection Part wall
+    # Nearly rigid: a stiff neo-Hookean Q1 wall held by its tether (the paper, eq. for F).
+    set Element = Q1
+    subsection Mesh
+      set Source = file
+      set File   = output/model/aortic_root_ct/wall.msh
+    end
+    set Material ids = 0
+    subsection Material 0
+      set Law             = neo-Hookean
+      set Shear modulus c = {wall_c}
+    end
+    subsection Boundary conditions
+      subsection Tether
+        set Stiffness = {kappa_wall}
+      end
+    end
+  end
+''' + "".join(leaflet(k).replace("TETHER", str(kappa_leaflet)) for k in (1, 2, 3)) + f'''end
+
+subsection Coupling
+  set Max displacement per step = 0.5
+  subsection Part wall
+    set Kernel         = IB_3
+    set Minimum points = {minimum_points}
+  end
+  subsection Part leaflet-1
+    set Kernel         = IB_6
+    set Minimum points = {minimum_points}
+  end
+  subsection Part leaflet-2
+    set Kernel         = IB_6
+    set Minimum points = {minimum_points}
+  end
+  subsection Part leaflet-3
+    set Kernel         = IB_6
+    set Minimum points = {minimum_points}
+  end
+end
+'''
+
+full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): the model of the shared CT
+# (prm/model/aortic_root_ct.prm, built first if its output is missing) immersed in blood in a
+# 5.5 x 5.5 x 11 cm box. Wall: Q1, stiff neo-Hookean, tethered, IB_3. Leaflets: P2, Driessen
+# fresh (Material 0/Parameter set: fresh, fixed 0 mmHg, fixed 4 mmHg), anchored along the
+# attachment, IB_6. The LV pressure drives the inlet through R_src; a Windkessel loads the outlet.
+# Effective grid 0.86 mm: the 16 x 16 x 32 coarse cells (Q2 node spacing 1.72 mm) refined once
+# around the root (node spacing 0.86 mm). The 0.43 mm variant: Adaptive refinement/Maximum
+# level = 2 and Time step = 1.25e-5. dt is the paper's 2.5e-5 s (explicit coupling).
+# Expected cost: doc/performance.md ("The aortic root scenes"); about 32000 steps per cycle.
+'''
+demo_header = '''# prm/aortic_root.prm on the coarsest grid, 20 steps from t = 0.05 s (the LV pressure nears the
+# aortic pressure): the whole pipeline (CT -> model -> coupled run -> ParaView files) in one
+# scene, and the short measured run behind the cost estimate of prm/aortic_root.prm
+# (doc/performance.md). Not yet the scripts/run-demo default: a step costs about a minute on
+# 2 cores (the coupling of 2e5 Lagrangian points dominates), and the Q2 node spacing of 3.4 mm
+# gives the leaflets' IB_6 kernel a width of 2 cm, so this is no converged physics. With one
+# coupling point per element (Coupling/.../Minimum points = 1) and dt 5e-4 s a leaflet element
+# inverts in the second step (measured; the cause is not diagnosed yet).
+'''
+open("prm/aortic_root.prm", "w").write(scene("output/aortic_root", "The paper's aortic root, fresh leaflets, 0.86 mm",
+    16, 1, 2.5e-5, 0.8, 400, 20, full_header, 10000, 10000, 1000, 1))
+open("prm/aortic_root_demo.prm", "w").write(scene("output/aortic_root_demo", "Aortic root demo: coarse grid, early systole",
+    8, 0, 2e-4, 0.054, 5, 1, demo_header, 1000, 1000, 1000, 0, start=0.05))
