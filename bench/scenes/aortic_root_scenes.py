@@ -194,10 +194,10 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 # level = 2 and Time step = 1.25e-5. dt is the paper's 2.5e-5 s (explicit coupling).
 # Expected cost: doc/performance.md ("The aortic root scenes"); about 32000 steps per cycle.
 '''
-demo_header = '''# prm/aortic_root.prm on the coarsest grid, 20 steps from t = 0.05 s (the LV pressure nears the
+demo_header = '''# prm/aortic_root.prm on the coarsest grid, 3 steps from t = 0.05 s (the LV pressure nears the
 # aortic pressure): the whole pipeline (CT -> model -> coupled run -> ParaView files) in one
 # scene, and the short measured run behind the cost estimate of prm/aortic_root.prm
-# (doc/performance.md). Not yet the scripts/run-demo default: a step costs about a minute on
+# (doc/performance.md). Not yet the scripts/run-demo default: a step costs 1-2 minutes on
 # 2 cores (the coupling of 2e5 Lagrangian points dominates), and the Q2 node spacing of 3.4 mm
 # gives the leaflets' IB_6 kernel a width of 2 cm, so this is no converged physics. With one
 # coupling point per element (Coupling/.../Minimum points = 1) and dt 5e-4 s a leaflet element
@@ -206,4 +206,4 @@ demo_header = '''# prm/aortic_root.prm on the coarsest grid, 20 steps from t = 0
 open("prm/aortic_root.prm", "w").write(scene("output/aortic_root", "The paper's aortic root, fresh leaflets, 0.86 mm",
     16, 1, 2.5e-5, 0.8, 400, 20, full_header, 10000, 10000, 1000, 1))
 open("prm/aortic_root_demo.prm", "w").write(scene("output/aortic_root_demo", "Aortic root demo: coarse grid, early systole",
-    8, 0, 2e-4, 0.054, 5, 1, demo_header, 1000, 1000, 1000, 0, start=0.05))
+    8, 0, 2e-4, 0.0506, 1, 1, demo_header, 1000, 1000, 1000, 0, start=0.05))
