@@ -34,6 +34,14 @@ def leaflet(k, kernel="IB_6"):
   end
 '''
 
+def coupling_part(name, kernel, minimum_points):
+    return f"""  subsection Part {name}
+    set Kernel         = {kernel}
+    set Minimum points = {minimum_points}
+  end
+"""
+
+
 def scene(out, description, coarse, level, dt, end, output_interval, progress, header, kappa_wall, kappa_leaflet,
           wall_c, regions_level, minimum_points=0, start=0):
     h = 5.5 / coarse
@@ -165,23 +173,8 @@ subsection Structure
 
 subsection Coupling
   set Max displacement per step = 0.5
-  subsection Part wall
-    set Kernel         = IB_3
-    set Minimum points = {minimum_points}
-  end
-  subsection Part leaflet-1
-    set Kernel         = IB_6
-    set Minimum points = {minimum_points}
-  end
-  subsection Part leaflet-2
-    set Kernel         = IB_6
-    set Minimum points = {minimum_points}
-  end
-  subsection Part leaflet-3
-    set Kernel         = IB_6
-    set Minimum points = {minimum_points}
-  end
-end
+''' + "".join(coupling_part(name, kernel, minimum_points) for name, kernel in
+                  [("wall", "IB_3"), ("leaflet-1", "IB_6"), ("leaflet-2", "IB_6"), ("leaflet-3", "IB_6")]) + '''end
 '''
 
 full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): the model of the shared CT
