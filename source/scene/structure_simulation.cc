@@ -236,8 +236,10 @@ namespace valsalva
                   write_part_fields(*p.part, *p.fibres, cells, directory, step.step, step.load_factor, false, record);
                   wall_time_ = timer.wall_time();
                   write_summary("running", "");
-                  // Progress by load factor: load steps vary in number (cut-backs, growing increments).
-                  const double progress = (r * parts_.size() + k + step.load_factor) / n_solves;
+                  // Progress by load steps, counting those still planned (the increments grow, so
+                  // the load factor itself would overestimate the time left many times over).
+                  const double fraction = static_cast<double>(step.step) / (step.step + step.steps_left);
+                  const double progress = (r * parts_.size() + k + fraction) / n_solves;
                   const auto        &s = results_[r][k].back();
                   std::ostringstream line;
                   line << "  step " << step.step << "  load " << std::setprecision(4) << step.load_factor

@@ -53,6 +53,21 @@ namespace valsalva::structure
     linear_solver      = prm.get("Linear solver");
   }
 
+  namespace
+  {
+    /// Load steps from @p lambda to full load with increments that double up to @p nominal.
+    unsigned int planned_steps(double lambda, double increment, const double nominal)
+    {
+      unsigned int n = 0;
+      for (; lambda < 1.0 - 1e-12; ++n)
+        {
+          lambda    = std::min(1.0, lambda + increment);
+          increment = std::min(nominal, 2.0 * increment);
+        }
+      return n;
+    }
+  } // namespace
+
   template <int dim>
   QuasiStaticSolver<dim>::QuasiStaticSolver(Part<dim> &part, const ElasticForces<dim> &forces,
                                             const PartBoundaryConditions &conditions,
@@ -323,12 +338,13 @@ namespace valsalva::structure
             pcout << "  part " << part_.name() << ": cut-back to load factor " << target << '\n';
           }
         record.load_factor = target;
+        if (record.cutbacks == 0)
+          increment = std::min(nominal, 2.0 * increment);
+        record.steps_left = planned_steps(target, increment, nominal);
         report(target, record);
         after_step(record);
         records.push_back(record);
         lambda = target;
-        if (record.cutbacks == 0)
-          increment = std::min(nominal, 2.0 * increment);
       }
     return records;
   }

@@ -48,6 +48,7 @@ namespace valsalva::structure
     double                                         load_factor = 0;
     std::vector<double>                            residual_norms; ///< one per Newton iteration, first the initial
     unsigned int                                   cutbacks = 0;
+    unsigned int                                   steps_left = 0; ///< planned, if no further cut-backs
     double                                         energy   = 0;
     std::map<dealii::types::boundary_id, BoundaryReport> boundaries;
   };
