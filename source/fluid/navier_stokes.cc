@@ -301,27 +301,7 @@ namespace valsalva::fluid
     make_constraints(time_);
 
     const MPI_Comm comm = communicator();
-    // Velocity components couple only through grad-div or the Newton term.
-    const bool components_couple = parameters_.grad_div > 0 || (!parameters_.stokes && parameters_.newton);
-    {
-      Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
-      for (unsigned int c = 0; c <= dim; ++c)
-        for (unsigned int d = 0; d <= dim; ++d)
-          coupling[c][d] = (c == dim && d == dim) ? DoFTools::none :
-                           (c == dim || d == dim || c == d || components_couple) ? DoFTools::always :
-                                                                                  DoFTools::none;
-      BlockDynamicSparsityPattern dsp(relevant_partitioning_);
-      // Dirichlet values change in time: build the pattern with hanging nodes only, so that
-      // it stays valid when the boundary constraints are rebuilt.
-      DoFTools::make_sparsity_pattern(dof_handler_, coupling, dsp, hanging_node_constraints_, false);
-      // Constrained (hanging) pressure DoFs get a diagonal entry, although p does not couple to p.
-      for (const auto i : relevant_dofs_)
-        if (i >= n_u_)
-          dsp.add(i, i);
-      SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant_dofs_);
-      system_matrix_.clear();
-      system_matrix_.reinit(owned_partitioning_, dsp, comm);
-    }
+    reinit_system_matrix();
     {
       Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
       for (unsigned int c = 0; c <= dim; ++c)
@@ -850,6 +830,32 @@ namespace valsalva::fluid
   }
 
   template <int dim>
+  void NavierStokes<dim>::reinit_system_matrix()
+  {
+    const MPI_Comm comm  = communicator();
+    const IndexSet owned = dof_handler_.locally_owned_dofs();
+    // Velocity components couple only through grad-div or the Newton term.
+    const bool components_couple = parameters_.grad_div > 0 || (!parameters_.stokes && parameters_.newton);
+    Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+    for (unsigned int c = 0; c <= dim; ++c)
+      for (unsigned int d = 0; d <= dim; ++d)
+        coupling[c][d] = (c == dim && d == dim) ? DoFTools::none :
+                         (c == dim || d == dim || c == d || components_couple) ? DoFTools::always :
+                                                                                DoFTools::none;
+    BlockDynamicSparsityPattern dsp(relevant_partitioning_);
+    // Dirichlet values change in time: build the pattern with hanging nodes only, so that
+    // it stays valid when the boundary constraints are rebuilt.
+    DoFTools::make_sparsity_pattern(dof_handler_, coupling, dsp, hanging_node_constraints_, false);
+    // Constrained (hanging) pressure DoFs get a diagonal entry, although p does not couple to p.
+    for (const auto i : relevant_dofs_)
+      if (i >= n_u_)
+        dsp.add(i, i);
+    SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant_dofs_);
+    system_matrix_.clear();
+    system_matrix_.reinit(owned_partitioning_, dsp, comm);
+  }
+
+  template <int dim>
   SteadySolveInfo NavierStokes<dim>::solve_steady(const double time)
   {
     steady_ = true;
@@ -873,6 +879,12 @@ namespace valsalva::fluid
         const Linearization linearization = parameters_.stokes ? Linearization::none :
                                             (parameters_.newton && k > 0) ? Linearization::newton :
                                                                             Linearization::oseen;
+        // The last iteration assigned the residual to system_rhs_ (the linear solve's right-hand
+        // side). Assembling into that vector again fails on more than one rank, in the matrix's
+        // compress() (Trilinos error -1); a vector made anew from the partitioning takes the
+        // assembly. Time steps never assign into system_rhs_ and are not affected.
+        if (k > 0)
+          system_rhs_.reinit(owned_partitioning_, communicator());
         assemble_system(convecting, linearization);
         system_matrix_.vmult(residual, owned);
         residual.sadd(-1.0, 1.0, system_rhs_);

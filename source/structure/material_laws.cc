@@ -190,18 +190,18 @@ namespace valsalva::structure
   double DriessenLeaflet::fibre_terms(const unsigned int i, const double I4, double &d1, double &d2) const
   {
     const double phi = fractions_[i], c1 = parameters_.c1, k1 = parameters_.k1, k2 = parameters_.k2;
-    // Fibre: k1/(2 k2) (exp(k2 (I4* - 1)) - k2 I4*), I4* = max(I4, 1); constant below 1.
+    // Fibre: k1/(2 k2) (exp(k2 (I4* - 1)) - k2 I4*), I4* = max(I4, 1); constant below 1. The
+    // paper's constant k1/(2 k2) (1 - k2), its value at rest, is taken off so that the energy of
+    // the reference configuration is zero (the stresses do not change).
     double w = 0;
     d1 = d2 = 0;
     if (I4 >= 1)
       {
         const double e = std::exp(k2 * (I4 - 1));
-        w              = k1 / (2 * k2) * (e - k2 * I4);
+        w              = k1 / (2 * k2) * (e - 1 - k2 * (I4 - 1));
         d1             = 0.5 * k1 * (e - 1);
         d2             = 0.5 * k1 * k2 * e;
       }
-    else
-      w = k1 / (2 * k2) * (1 - k2);
     // Matrix response removed along the fibre.
     if (subtraction_ == MatrixSubtraction::paper)
       {

@@ -2,7 +2,9 @@
 // shipped scene prm/benchmarks/cylinder_2d1.prm. Expected values: the published reference
 // intervals (c_D 5.57-5.59, c_L 0.0104-0.0110, Δp 0.1172-0.1176; ../shared/reference/benchmarks.md).
 // The rounded coefficients on the last line are printed so that a change in the discretisation
-// shows up; they lie inside the published intervals checked above.
+// shows up; they lie inside the published intervals checked above. The .mpirun=2 variant runs
+// the steady Newton solve on two ranks and must give the same rounded numbers (the same
+// discrete problem, solved to 1e-10; a steady solve on two ranks used to fail, doc/fluid.md).
 #include "../tests.h"
 
 int main(int argc, char **argv)

@@ -1,9 +1,10 @@
 // Every material law: P = dW/dF and A = dP/dF against central finite differences at random
 // deformation gradients (relative error below 1e-6), objectivity P(QF) = Q P(F) for random
-// rotations, and the stress at F = I. Expected values: for the derivatives and objectivity,
+// rotations, and the stress and the energy at F = I. Expected values: for the derivatives and objectivity,
 // properties any hyperelastic law must have; at F = I, zero for the stress-free laws and, for
 // the paper's Driessen form, the analytic P(I) = -c1 sum_i phi_i (e_i (x) e_i - I/3) derived in
-// doc/structure.md (the -c1/2 (I4bar - 1) term has the derivative -c1/2 at I4bar = 1).
+// doc/structure.md (the -c1/2 (I4bar - 1) term has the derivative -c1/2 at I4bar = 1); W(I) = 0
+// for every law (each term is written to vanish at rest; to round-off, below 1e-9 kPa).
 #include <valsalva/base/units.h>
 #include <valsalva/structure/material_laws.h>
 
@@ -132,6 +133,11 @@ int main(int argc, char **argv)
             << ((P - expected).norm() < 1e-12 * expected.norm() ? "yes" : "no") << std::endl;
       out() << set << ", stress-free form: |P(I)| < 1e-9 kPa: "
             << (stress_free.stress(I, frame).norm() < 1e-9 * kPa ? "yes" : "no") << std::endl;
+      // Every term of the energy vanishes at rest (the fibre term less its value at I4 = 1).
+      out() << set << ", both forms: |W(I)| < 1e-9 kPa: "
+            << (std::abs(paper.energy(I, frame)) < 1e-9 * kPa && std::abs(stress_free.energy(I, frame)) < 1e-9 * kPa ? "yes" :
+                                                                                                                "no")
+            << std::endl;
     }
   out() << "neo-Hookean and volumetric penalty: P(I) = 0: "
         << (IsochoricNeoHookean(1).stress(I, frame).norm() < 1e-14 && VolumetricPenalty(1).stress(I, frame).norm() < 1e-14 ?

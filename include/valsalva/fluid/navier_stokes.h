@@ -85,6 +85,8 @@ namespace valsalva::fluid
 
     /// Distributes DoFs and allocates matrices and vectors; call after each mesh change.
     void setup_dofs();
+    /// The system matrix, new from its sparsity pattern (hanging-node constraints only).
+    void reinit_system_matrix();
     /// u = the initial velocity expression at @p time, p = 0; history reset (next step is BDF1).
     void set_initial_condition(const double time);
 
