@@ -97,6 +97,8 @@ namespace valsalva
         if (arguments[0] == "--print-parameters")
           {
             AssertThrow(arguments.size() <= 2, ExcSceneError(std::string("--print-parameters takes at most one scene.\n") + usage));
+            if (arguments.size() == 2) // the scene's mesh entries name the model's files
+              build_scene_model_if_missing(scene_model_file(arguments[1]), comm, err);
             const Scene scene = arguments.size() == 2 ? Scene(arguments[1]) : Scene();
             if (root)
               scene.print_parameters(out);
