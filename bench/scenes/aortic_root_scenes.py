@@ -90,22 +90,7 @@ subsection Fluid
   subsection Boundary conditions
     # colorize: 0/1 x = -+2.75, 2/3 y = -+2.75, 4/5 z = -1 and 10.
     set Boundary ids = 0, 1, 2, 3, 4, 5, 6
-    subsection Boundary 0
-      set Type = no-slip
-    end
-    subsection Boundary 1
-      set Type = no-slip
-    end
-    subsection Boundary 2
-      set Type = no-slip
-    end
-    subsection Boundary 3
-      set Type = no-slip
-    end
-    subsection Boundary 4
-      set Type = no-slip
-    end
-    subsection Boundary 5
+''' + "".join(f"    subsection Boundary {i}\n      set Type = no-slip\n    end\n" for i in range(5)) + f'''    subsection Boundary 5
       set Type                   = circulation
       set Tangential velocity    = zero
       set Backflow stabilization = 1
