@@ -4,6 +4,7 @@
 
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/function_parser.h>
 #include <deal.II/distributed/tria_base.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
@@ -46,6 +47,13 @@ namespace valsalva
                       "0",
                       Patterns::Integer(0, 20),
                       "Number of uniform refinements of the coarse mesh.");
+    prm.declare_entry("Transformation",
+                      "",
+                      Patterns::Anything(),
+                      "Maps every vertex of the coarse mesh, after the scaling and the boundary id "
+                      "regions (which are thus in the untransformed coordinates) and before the global "
+                      "refinements: one expression per coordinate, separated by ';', in x, y (, z) "
+                      "(constant: pi), e.g. x; y + 0.5*sin(pi*x)^2 bulges a strip. Empty: none.");
     prm.declare_entry("Boundary id regions",
                       "",
                       Patterns::Anything(),
@@ -66,6 +74,7 @@ namespace valsalva
     scale               = prm.get_double("Scale");
     global_refinements  = prm.get_integer("Global refinements");
     boundary_id_regions = prm.get("Boundary id regions");
+    transformation      = prm.get("Transformation");
     check_positive(path + "/Scale", scale);
     if (source == "file")
       check_readable_file(path + "/File", file_name);
@@ -112,6 +121,41 @@ namespace valsalva
                 }
           AssertThrow(faces > 0, ExcInvalidEntry(entry, region, "no boundary face of the coarse mesh has its centre in this box"));
         }
+    }
+  } // namespace
+
+  namespace
+  {
+    /// Moves every vertex of @p tria by the scene's Transformation expressions.
+    template <int dim>
+    void transform_vertices(Triangulation<dim> &tria, const MeshParameters &parameters)
+    {
+      const std::string entry  = parameters.path + "/Transformation";
+      const auto        pieces = Utilities::split_string_list(parameters.transformation, ';');
+      const std::string variables = dim == 2 ? "x,y" : "x,y,z";
+      AssertThrow(pieces.size() == dim,
+                  ExcInvalidEntry(entry, parameters.transformation,
+                                  "give " + std::to_string(dim) + " expressions separated by ';', in " + variables));
+      FunctionParser<dim> map(dim);
+      try
+        {
+          map.initialize(variables, pieces, {{"pi", numbers::PI}});
+          Vector<double> values(dim); // muParser reports unknown names only when evaluated
+          map.vector_value(Point<dim>(), values);
+        }
+      catch (...)
+        {
+          AssertThrow(false, ExcInvalidEntry(entry, parameters.transformation,
+                                             "it is not a valid expression in " + variables + " (constant: pi)"));
+        }
+      GridTools::transform(
+        [&map](const Point<dim> &p) {
+          Point<dim> q;
+          for (unsigned int d = 0; d < dim; ++d)
+            q[d] = map.value(p, d);
+          return q;
+        },
+        tria);
     }
   } // namespace
 
@@ -176,6 +220,8 @@ namespace valsalva
     if (parameters.scale != 1.0)
       GridTools::scale(parameters.scale, tria);
     assign_boundary_id_regions(tria, parameters);
+    if (!parameters.transformation.empty())
+      transform_vertices(tria, parameters);
     tria.refine_global(parameters.global_refinements);
   }
 

@@ -79,6 +79,39 @@ namespace valsalva::structure
           return true;
       return false;
     }
+
+    /// The one-sided tether (Boundary conditions/Stop) at the quadrature points of one cell: energy
+    /// kappa_s/2 min(0, s)^2 with s = d.n, its residual kappa_s min(0, s) n phi_i and tangent
+    /// kappa_s n_a n_b phi_i phi_j where s < 0. Returns the cell's energy.
+    template <int dim>
+    double add_stop_terms(const PartBoundaryConditions &conditions, const std::vector<Vector<double>> &d_values,
+                          const FEValues<dim> &fe_values, const std::vector<unsigned int> &component,
+                          Vector<double> &local_r, FullMatrix<double> *K)
+    {
+      const double   kappa = conditions.stop_stiffness;
+      const auto    &n_    = conditions.stop_direction;
+      double         energy = 0;
+      const unsigned n      = component.size();
+      for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+        {
+          double s = 0;
+          for (unsigned int c = 0; c < dim; ++c)
+            s += d_values[q][c] * n_[c];
+          if (s >= 0)
+            continue;
+          const double dx = fe_values.JxW(q);
+          energy += 0.5 * kappa * s * s * dx;
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const double phi_i = fe_values.shape_value(i, q);
+              local_r(i) += kappa * s * n_[component[i]] * phi_i * dx;
+              if (K)
+                for (unsigned int j = 0; j < n; ++j)
+                  (*K)(i, j) += kappa * n_[component[i]] * n_[component[j]] * phi_i * fe_values.shape_value(j, q) * dx;
+            }
+        }
+      return energy;
+    }
   } // namespace
 
   template <int dim>
@@ -194,6 +227,11 @@ namespace valsalva::structure
                                 local_K(i, j) += kappa * phi_i * fe_values.shape_value(j, q) * dx;
                         }
                     }
+                }
+              if (conditions_.stop_stiffness > 0)
+                {
+                  fe_values.get_function_values(d, d_values);
+                  energy += add_stop_terms<dim>(conditions_, d_values, fe_values, component, local_r, K);
                 }
               for (const unsigned int f : cell->face_indices())
                 if (cell->face(f)->at_boundary())

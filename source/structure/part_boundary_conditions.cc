@@ -25,6 +25,17 @@ namespace valsalva::structure
                       "elements with a face on these boundary ids: an anchor, e.g. a leaflet's attachment "
                       "and commissure ends held by the wall in a coupled scene.");
     prm.leave_subsection();
+    prm.enter_subsection("Stop");
+    prm.declare_entry("Stiffness", "0", Patterns::Double(),
+                      "kappa_s of a one-sided tether, kPa/cm (0: none): a point that moves against "
+                      "Direction past its reference position is pushed back by kappa_s max(0, -(chi - X).n) n "
+                      "per reference volume; it moves freely along n. A 2D valve's stand-in for the "
+                      "circumferential tension that carries a closed 3D leaflet's load: the leaflets are "
+                      "meshed closed and cannot be pushed back through their closed position.");
+    prm.declare_entry("Direction", "1, 0, 0", Patterns::Anything(),
+                      "n, the direction the part may move in freely (normalised; dim components), e.g. "
+                      "the forward flow direction for a valve's leaflets.");
+    prm.leave_subsection();
     for (const auto id : ids)
       {
         prm.enter_subsection("Boundary " + std::to_string(id));
@@ -52,6 +63,27 @@ namespace valsalva::structure
     tether_damping   = get_positive(prm, "Damping", path + "/Tether", true) * units::kPa;
     for (const auto id : parse_boundary_ids(path + "/Tether/Boundary ids", prm.get("Boundary ids")))
       tether_ids.insert(id);
+    prm.leave_subsection();
+    prm.enter_subsection("Stop");
+    stop_stiffness = get_positive(prm, "Stiffness", path + "/Stop", true) * units::kPa;
+    const std::string direction = prm.get("Direction");
+    const auto        pieces    = split_and_trim(direction, ',');
+    stop_direction              = {{0, 0, 0}};
+    double norm                 = 0;
+    for (unsigned int d = 0; d < pieces.size() && d < 3; ++d)
+      try
+        {
+          stop_direction[d] = std::stod(pieces[d]);
+          norm += stop_direction[d] * stop_direction[d];
+        }
+      catch (std::logic_error &)
+        {
+          AssertThrow(false, ExcInvalidEntry(path + "/Stop/Direction", direction, "give the components of a vector, e.g. 1, 0"));
+        }
+    AssertThrow(pieces.size() <= 3 && norm > 0,
+                ExcInvalidEntry(path + "/Stop/Direction", direction, "give a non-zero vector of 2 or 3 components"));
+    for (auto &c : stop_direction)
+      c /= std::sqrt(norm);
     prm.leave_subsection();
     for (const auto id : parse_boundary_ids(path + "/Boundary ids", prm.get("Boundary ids")))
       {

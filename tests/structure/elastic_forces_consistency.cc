@@ -6,7 +6,7 @@
 // are properties of any correct assembly; they cover the selective reduced integration of the
 // volumetric penalty, the tethers, the fibre frames and the follower-load tangent, which the
 // homogeneous tests cannot see. Cases: the idealised leaflet as P2 (Driessen fresh, Poisson
-// fibres, beta 1 MPa) and a Q2 block with tethers (neo-Hookean). Also the force density: the
+// fibres, beta 1 MPa) and a Q2 block with a tether and a stop (neo-Hookean). Also the force density: the
 // consistent mass projection reproduces a linear force field exactly; the lumped (HRZ) masses
 // are positive, also for P2 tetrahedra, and sum to the volume per component.
 #include <valsalva/base/units.h>
@@ -168,9 +168,11 @@ int main(int argc, char **argv)
     materials.emplace(0, std::move(m));
     PartBoundaryConditions conditions;
     conditions.tether_stiffness        = 50 * units::kPa;
+    conditions.stop_stiffness          = 30 * units::kPa; // one-sided: s = d.n changes sign in the block
+    conditions.stop_direction          = {{0, 0.6, 0.8}};
     conditions.conditions[1].type     = "pressure";
     conditions.conditions[1].pressure = units::mmHg_to_cgs(80);
-    check("Q2 block with tethers", block, materials, fibres, conditions, "0.1*x*y; 0.05*x*x; -0.08*y*z + 0.02*x",
+    check("Q2 block with tethers and a stop", block, materials, fibres, conditions, "0.1*x*y; 0.05*x*x; -0.08*y*z + 0.02*x",
           "0.2*y*z; 0.1 - 0.3*x*y; 0.2*x");
     check_force_density("Q2 block", block);
   }

@@ -22,6 +22,8 @@ namespace valsalva
     unsigned int global_refinements = 0;
     /// "id : corner : corner; ..." boxes whose boundary faces get the id (applied before refinement)
     std::string  boundary_id_regions;
+    /// dim expressions in x, y (, z) separated by ';' mapping every vertex; empty: none
+    std::string  transformation;
     std::string  path = "Mesh"; ///< subsection path, for error messages
 
     static void declare_parameters(dealii::ParameterHandler &prm);

@@ -35,6 +35,8 @@ namespace valsalva::structure
     double tether_stiffness = 0; ///< kappa, dyn/cm^4
     double tether_damping   = 0; ///< eta, dyn s/cm^4
     std::set<dealii::types::boundary_id> tether_ids; ///< empty: tether everywhere; else elements on these faces
+    double                stop_stiffness = 0;         ///< kappa_s of the one-sided tether, dyn/cm^4
+    std::array<double, 3> stop_direction = {{1, 0, 0}}; ///< n, unit: the direction the part moves freely
 
     static void declare_parameters(dealii::ParameterHandler &prm, const std::vector<dealii::types::boundary_id> &ids);
     /// Reads the "Boundary ids" entry only (first parse pass).

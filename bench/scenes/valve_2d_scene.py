@@ -1,0 +1,211 @@
+"""Writes prm/valve_2d.prm, the 2D aortic valve, and its variants for the accuracy-cost study.
+Run from the top folder: /usr/bin/python3 bench/scenes/valve_2d_scene.py
+As a module: valve_2d_scene(spacing=0.1, time_step=1e-4, ...) returns the scene's text.
+
+Geometry (cm, flow along +x): a channel of diameter 2.4 (the annulus) with sinuses of Valsalva
+bulging 0.5 cm between the annulus (x = 0) and the sinotubular junction (x = 2); its walls are
+the fluid mesh's no-slip boundary. Two leaflets hinge at the annulus and are meshed closed,
+their tips meeting on the axis."""
+import math
+import sys
+
+HALF_WIDTH = 1.2          # annulus radius, cm
+SINUS_DEPTH, SINUS_LENGTH = 0.5, 2.0
+CHANNEL = (-1.6, 6.4)     # inlet and outlet, x in cm
+TIP = (0.6, 0.0)          # closed upper leaflet's tip centre (the lower one is its mirror image)
+LEAFLET_THICKNESS = 0.1
+ROOT_GAP = 0.02           # between the leaflet's root and the wall, cm
+
+# A 2D channel carries flow per cm of depth. An effective depth D_eff = pi r / 2 gives the
+# channel's section 2 r D_eff the annulus area pi r^2, so the paper's 0D parameters (mmHg s/ml,
+# ml/mmHg) become R * D_eff and C / D_eff, and a 2D flow Q (ml/s per cm) is Q * D_eff in ml/s.
+EFFECTIVE_DEPTH = math.pi * HALF_WIDTH / 2
+
+
+def sinus_map():
+    """The straight channel [x0, x1] x [-r, r] mapped onto the channel with sinuses: y scaled by
+    1 + b(x) / r, with the bulge b = depth sin^2(pi x / length) between annulus and junction."""
+    return (f"x; y * (1 + ((x > 0 && x < {SINUS_LENGTH}) ? "
+            f"{SINUS_DEPTH}*sin(pi*x/{SINUS_LENGTH})^2 : 0) / {HALF_WIDTH})")
+
+
+def leaflet_map(mirror):
+    """The leaflet is meshed as [s0, L] x [0, t] (s along it from the hinge (0, +-r) to the tip,
+    r across) and mapped onto the closed position; s0 keeps its root corners ROOT_GAP inside
+    the channel. Returns s0, L, the closed leaflet's downstream normal and the map."""
+    sign = -1 if mirror else 1
+    dx, dy = TIP[0], sign * (TIP[1] - HALF_WIDTH)
+    length = math.hypot(dx, dy)
+    tx, ty = dx / length, dy / length
+    nx, ny = -ty, tx  # rotated by +90 degrees, so that the map keeps the cells' orientation
+    t2 = LEAFLET_THICKNESS / 2
+    root = (ROOT_GAP + t2 * abs(ny)) / abs(ty)
+    aortic = (nx, ny) if not mirror else (-nx, -ny)
+    return root, length, aortic, (f"{tx:.6f}*x + {nx:.6f}*(y - {t2}); "
+                                  f"{sign * HALF_WIDTH} + {ty:.6f}*x + {ny:.6f}*(y - {t2})")
+
+
+def leaflet(name, mirror, cells_along, modulus, tether, stop):
+    root, length, aortic, transformation = leaflet_map(mirror)
+    return f"""  subsection Part {name}
+    set Element = Q2
+    subsection Mesh
+      # Boundary id 1: the root, by the wall; 0: the rest.
+      set Generator           = subdivided_hyper_rectangle
+      set Generator arguments = {cells_along}, 1 : {root:.4f}, 0 : {length:.4f}, {LEAFLET_THICKNESS} : false
+      set Boundary id regions = 1 : {root - 0.01:.4f}, -0.01 : {root + 0.01:.4f}, {LEAFLET_THICKNESS + 0.01}
+      set Transformation      = {transformation}
+    end
+    set Material ids = 0
+    subsection Material 0
+      set Law             = neo-Hookean
+      set Shear modulus c = {modulus:g}
+    end
+    subsection Boundary conditions
+      # Anchored at the root; the stop carries the closed valve's load (see the header).
+      subsection Tether
+        set Stiffness    = {tether:g}
+        set Boundary ids = 1
+      end
+      subsection Stop
+        set Stiffness = {stop:g}
+        set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
+      end
+    end
+  end
+"""
+
+
+def valve_2d_scene(spacing=0.1, time_step=5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
+                   leaflet_modulus=10, tether=2000, stop=5000, source_resistance=0.05, output_interval=400,
+                   description="2D aortic valve"):
+    """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart)."""
+    nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
+    ny = round(2 * HALF_WIDTH / spacing)
+    r = EFFECTIVE_DEPTH
+    leaflet_cells = max(4, round(1.4 / spacing))
+    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop)
+             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop))
+    give_mm = 80 * 1333.2 / (LEAFLET_THICKNESS * stop * 1e4) * 10
+    return f"""# A 2D aortic valve: two leaflets in a channel with sinuses, driven by the idealised LV pressure
+# through the source resistance and loaded by the three-element Windkessel, for several cardiac
+# cycles. Written by bench/scenes/valve_2d_scene.py (edit that, not this file).
+#
+# Geometry (cm, flow along +x): a channel of diameter {2 * HALF_WIDTH} with sinuses {SINUS_DEPTH} cm deep from
+# the annulus (x = 0) to the sinotubular junction (x = {SINUS_LENGTH}). Unlike the 3D model, its walls
+# are the fluid mesh's no-slip boundary, not an immersed tethered wall: in 2D an immersed wall
+# leaves fluid pockets between wall and box that connect the two sides of the valve through
+# the wall's leak, and its tether limits the time step. Two leaflets (Q2, {LEAFLET_THICKNESS} cm thick)
+# hinge at the annulus, meshed closed with their tips meeting on the axis, and anchored by a
+# tether in their row of elements by the wall.
+#
+# Why a stop: a closed 3D leaflet carries the diastolic load by circumferential tension between
+# its commissures. A 2D section has no such direction: a strip hinged at the wall can only bend,
+# and one soft enough to open under a few mmHg folds back under 80. The leaflets therefore
+# have a one-sided tether (Boundary conditions/Stop): a point moves freely to the aortic side
+# of its closed position (along the closed leaflet's downstream normal n, the way the leaflet
+# opens) and is pushed back along n, with stiffness kappa_s, when pushed to the other side.
+# kappa_s = {stop:g} kPa/cm holds 80 mmHg with about {give_mm:.2f} mm of give and stays below the explicit
+# coupling's limit 25 rho dx / dt^2.
+#
+# Flows are per cm of depth. The paper's 0D parameters are scaled by the effective depth
+# D_eff = pi r / 2 = {r:.3f} cm (the channel's section 2 r D_eff is the annulus area pi r^2):
+# resistances times D_eff, compliance over D_eff; Q * D_eff is then a flow in ml/s
+# (bench/valve_2d.py reports stroke volumes so).
+subsection Scene
+  set Dimension        = 2
+  set Effects          = fluid, structure, coupling, circulation
+  set Output directory = {output}
+  set Description      = {description}
+end
+
+subsection Time stepping
+  set Mode      = unsteady
+  set Time step = {time_step:g}
+  set End time  = {end_time:g}
+end
+
+subsection Output
+  set Field output interval = {output_interval}
+  set Progress interval     = {output_interval}
+end
+
+subsection Checkpoints
+  set Interval (minutes) = 30
+end
+
+subsection Fluid
+  # Blood: rho 1 g/cm^3, mu 4 cP.
+  set Density                = 1
+  set Viscosity              = 0.04
+  set Velocity degree        = 2
+  set Grad-div stabilization = 1
+  subsection Mesh
+    # Cells of {spacing:g} cm in the straight channel (Q2 nodes {spacing / 2:g} cm apart), stretched
+    # across the sinuses. colorize: 0 the inlet, 1 the outlet, 2 and 3 the walls.
+    set Generator           = subdivided_hyper_rectangle
+    set Generator arguments = {nx}, {ny} : {CHANNEL[0]}, {-HALF_WIDTH} : {CHANNEL[1]}, {HALF_WIDTH} : true
+    set Transformation      = {sinus_map()}
+  end
+  subsection Boundary conditions
+    set Boundary ids = 0, 1, 2, 3
+    subsection Boundary 0
+      set Type                   = circulation
+      set Tangential velocity    = zero
+      set Backflow stabilization = 1
+    end
+    subsection Boundary 1
+      set Type                   = circulation
+      set Tangential velocity    = zero
+      set Backflow stabilization = 1
+    end
+    subsection Boundary 2
+      set Type = no-slip
+    end
+    subsection Boundary 3
+      set Type = no-slip
+    end
+  end
+end
+
+subsection Circulation
+  set Coupling       = implicit
+  set Cycle duration = 0.8
+  set Boundary ids   = 0, 1
+  subsection Boundary 0
+    # P_in = P_LV(t) - R_src Q_in; R_src = 0.05 mmHg s/ml (the paper) times D_eff.
+    set Model             = source
+    set Waveform type     = table
+    set Waveform file     = data/circulation/lv_pressure_idealized.csv
+    set Interpolation     = monotone-cubic
+    set Source resistance = {source_resistance * r:.5g}
+  end
+  subsection Boundary 1
+    # The paper's three-element Windkessel (type A), scaled by D_eff.
+    set Model                     = windkessel
+    set Characteristic resistance = {0.033 * r:.5g}
+    set Peripheral resistance     = {0.79 * r:.5g}
+    set Compliance                = {1.75 / r:.5g}
+    set Initial pressure          = 80
+  end
+end
+
+subsection Structure
+  set Parts = leaflet-upper, leaflet-lower
+{parts}end
+
+subsection Coupling
+  subsection Part leaflet-upper
+    set Kernel = {kernel}
+  end
+  subsection Part leaflet-lower
+    set Kernel = {kernel}
+  end
+end
+"""
+
+
+if __name__ == "__main__":
+    with open("prm/valve_2d.prm", "w") as f:
+        f.write(valve_2d_scene())
+    print("wrote prm/valve_2d.prm", file=sys.stderr)

@@ -1,0 +1,52 @@
+"""Reads the (zlib-compressed, base64) .vtu pieces deal.II writes, without VTK: points, cells
+and point data as numpy arrays. For plots of parts and fields in bench scripts."""
+import base64
+import glob
+import re
+import struct
+import zlib
+
+import numpy as np
+
+TYPES = {"Float32": np.float32, "Float64": np.float64, "Int32": np.int32, "Int64": np.int64, "UInt8": np.uint8}
+
+
+def _decode(text, dtype):
+    """A compressed binary DataArray: a base64 header of UInt32 (blocks, block size, last
+    block size, compressed sizes), then the base64 compressed blocks."""
+    text = text.strip()
+    first = base64.b64decode(text[:24])
+    blocks = struct.unpack("<I", first[:4])[0]
+    header_length = 4 * (3 + blocks)
+    header_chars = 4 * ((header_length + 2) // 3)
+    header = struct.unpack(f"<{3 + blocks}I", base64.b64decode(text[:header_chars])[:header_length])
+    payload = base64.b64decode(text[header_chars:])
+    raw, offset = b"", 0
+    for size in header[3:]:
+        raw += zlib.decompress(payload[offset:offset + size])
+        offset += size
+    return np.frombuffer(raw, dtype=dtype)
+
+
+def read_piece(file_name):
+    text = open(file_name).read()
+    arrays = {}
+    for m in re.finditer(r'<DataArray type="(\w+)"([^>]*)>(.*?)</DataArray>', text, re.S):
+        dtype, attributes, data = m.groups()
+        name = re.search(r'Name="([^"]+)"', attributes)
+        components = re.search(r'NumberOfComponents="(\d+)"', attributes)
+        values = _decode(data, TYPES[dtype])
+        if components:
+            values = values.reshape(-1, int(components.group(1)))
+        arrays[name.group(1) if name else "points"] = values
+    return arrays
+
+
+def read(pattern):
+    """All pieces matching @p pattern (e.g. 'out/leaflet_0100.*.vtu'), merged: points and
+    point data concatenated (cells are not merged)."""
+    pieces = [read_piece(f) for f in sorted(glob.glob(pattern))]
+    if not pieces:
+        raise FileNotFoundError(pattern)
+    keys = [k for k in pieces[0] if k not in ("connectivity", "offsets", "types")]
+    return {k: np.concatenate([p[k] for p in pieces]) for k in keys}

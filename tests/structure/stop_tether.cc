@@ -1,0 +1,61 @@
+// The one-sided tether (Boundary conditions/Stop), the 2D valve's stand-in for a closed
+// leaflet's circumferential tension: a point that moves against the direction n past its
+// reference position is pushed back by kappa_s max(0, -d.n) n per reference volume, and moves
+// freely otherwise. On the unit square (4 x 4 Q2 cells, area V = 1) with n = (3, 4)/5 a rigid
+// translation a gives the exact total force -kappa_s V min(0, a.n) n and energy
+// kappa_s V min(0, a.n)^2 / 2 (the elastic force and energy of a rigid translation are zero):
+//   a = (0.01, -0.02): a.n = -0.01, force (600, 800) dyn, energy 5 erg (kappa_s = 1e5);
+//   a = (0.02, 0.01): a.n = 0.02 (downstream), no force; a = (-0.04, 0.03): a.n = 0, no force.
+// Exact up to round-off (Q2 reproduces the constant displacement). The tangent's consistency
+// with these forces is checked in elastic_forces_consistency. A zero Direction is an error that
+// names the entry.
+#include <valsalva/base/units.h>
+#include <valsalva/structure/elastic_forces.h>
+
+#include "../part_helpers.h"
+#include "../tests.h"
+
+using namespace dealii;
+using namespace valsalva;
+using namespace valsalva::structure;
+using namespace valsalva::testing;
+
+int main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  Part<2> part("square", PartDiscretisation::generated("Q2", "subdivided_hyper_rectangle", "4, 4 : 0, 0 : 1, 1 : false"),
+               MPI_COMM_WORLD);
+  const FibreField<2> fibres(part, FibreParameters());
+  MaterialMap         materials;
+  Material            m;
+  m.isochoric = std::make_unique<IsochoricNeoHookean>(10 * units::kPa);
+  materials.emplace(0, std::move(m));
+  PartBoundaryConditions conditions;
+  conditions.stop_stiffness = 1e5;
+  conditions.stop_direction = {{0.6, 0.8, 0}};
+  const ElasticForces<2> forces(part, materials, fibres, conditions);
+
+  for (const auto &[a, expected_force, expected_energy] :
+       std::vector<std::tuple<Tensor<1, 2>, Tensor<1, 2>, double>>{{Tensor<1, 2>({0.01, -0.02}), Tensor<1, 2>({600, 800}), 5},
+                                                                   {Tensor<1, 2>({0.02, 0.01}), Tensor<1, 2>(), 0},
+                                                                   {Tensor<1, 2>({-0.04, 0.03}), Tensor<1, 2>(), 0}})
+    {
+      part.set_displacement(rigid_translation<2>(part, a));
+      auto         f      = part.make_vector();
+      const double energy = forces.nodal_forces(part.displacement(), part.velocity(), f);
+      const Tensor<1, 2> force = total_force<2>(part, f);
+      out() << "a = (" << a[0] << ", " << a[1] << "): ";
+      check_range("|force - expected| (dyn)", (force - expected_force).norm(), 0, 1e-9);
+      out() << "a = (" << a[0] << ", " << a[1] << "): ";
+      check_range("|energy - expected| (erg)", std::abs(energy - expected_energy), 0, 1e-9);
+    }
+
+  ParameterHandler prm;
+  PartBoundaryConditions::declare_parameters(prm, {});
+  prm.parse_input_from_string("subsection Stop\n set Stiffness = 10\n set Direction = 0, 0\nend\n");
+  PartBoundaryConditions parsed;
+  out() << "zero direction named: "
+        << yes_no(fails_naming([&] { parsed.parse_parameters(prm, "Structure/Part leaflet/Boundary conditions"); },
+                               {"Structure/Part leaflet/Boundary conditions/Stop/Direction", "0, 0"}))
+        << std::endl;
+}
