@@ -12,7 +12,7 @@ import sys
 HALF_WIDTH = 1.2          # annulus radius, cm
 SINUS_DEPTH, SINUS_LENGTH = 0.5, 2.0
 CHANNEL = (-1.6, 6.4)     # inlet and outlet, x in cm
-TIP = (0.6, 0.0)          # closed upper leaflet's tip centre (the lower one is its mirror image)
+TIP_X = 0.6               # the closed leaflets' tip centres are at (TIP_X, +-tip_y)
 LEAFLET_THICKNESS = 0.1
 ROOT_GAP = 0.02           # between the leaflet's root and the wall, cm
 
@@ -29,12 +29,12 @@ def sinus_map():
             f"{SINUS_DEPTH}*sin(pi*x/{SINUS_LENGTH})^2 : 0) / {HALF_WIDTH})")
 
 
-def leaflet_map(mirror):
+def leaflet_map(mirror, tip_y):
     """The leaflet is meshed as [s0, L] x [0, t] (s along it from the hinge (0, +-r) to the tip,
     r across) and mapped onto the closed position; s0 keeps its root corners ROOT_GAP inside
     the channel. Returns s0, L, the closed leaflet's downstream normal and the map."""
     sign = -1 if mirror else 1
-    dx, dy = TIP[0], sign * (TIP[1] - HALF_WIDTH)
+    dx, dy = TIP_X, sign * (tip_y - HALF_WIDTH)
     length = math.hypot(dx, dy)
     tx, ty = dx / length, dy / length
     nx, ny = -ty, tx  # rotated by +90 degrees, so that the map keeps the cells' orientation
@@ -45,8 +45,8 @@ def leaflet_map(mirror):
                                   f"{sign * HALF_WIDTH} + {ty:.6f}*x + {ny:.6f}*(y - {t2})")
 
 
-def leaflet(name, mirror, cells_along, modulus, tether, stop):
-    root, length, aortic, transformation = leaflet_map(mirror)
+def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y):
+    root, length, aortic, transformation = leaflet_map(mirror, tip_y)
     return f"""  subsection Part {name}
     set Element = Q2
     subsection Mesh
@@ -69,6 +69,7 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop):
       end
       subsection Stop
         set Stiffness = {stop:g}
+        set Damping   = {stop_damping:g}
         set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
       end
     end
@@ -76,16 +77,16 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop):
 """
 
 
-def valve_2d_scene(spacing=0.1, time_step=5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
-                   leaflet_modulus=10, tether=2000, stop=5000, source_resistance=0.05, output_interval=400,
+def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
+                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.1, source_resistance=0.05, output_interval=800,
                    description="2D aortic valve"):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart)."""
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
     r = EFFECTIVE_DEPTH
     leaflet_cells = max(4, round(1.4 / spacing))
-    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop)
-             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop))
+    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y)
+             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y))
     give_mm = 80 * 1333.2 / (LEAFLET_THICKNESS * stop * 1e4) * 10
     return f"""# A 2D aortic valve: two leaflets in a channel with sinuses, driven by the idealised LV pressure
 # through the source resistance and loaded by the three-element Windkessel, for several cardiac
@@ -95,9 +96,16 @@ def valve_2d_scene(spacing=0.1, time_step=5e-5, end_time=2.4, kernel="IB_4", out
 # the annulus (x = 0) to the sinotubular junction (x = {SINUS_LENGTH}). Unlike the 3D model, its walls
 # are the fluid mesh's no-slip boundary, not an immersed tethered wall: in 2D an immersed wall
 # leaves fluid pockets between wall and box that connect the two sides of the valve through
-# the wall's leak, and its tether limits the time step. Two leaflets (Q2, {LEAFLET_THICKNESS} cm thick)
-# hinge at the annulus, meshed closed with their tips meeting on the axis, and anchored by a
-# tether in their row of elements by the wall.
+# the wall's leak, and its tether limits the time step. Two leaflets (Q2, {LEAFLET_THICKNESS} cm thick, c = {leaflet_modulus:g} kPa)
+# hinge at the annulus, meshed closed with their tips {2 * tip_y:g} cm apart, and anchored by a tether
+# in their row of elements by the wall. Closer tips are glued together by the kernels (they
+# share the interpolated velocity): with touching tips the two leaflets bulged downstream as
+# one membrane and the valve did not open (measured). The gap is the closed valve's main leak.
+#
+# Time step: the explicit coupling is stable for dt below about h / sqrt(c / rho) of the
+# leaflets' elements; at dt = 5e-5 s the leaflets (c = 100 kPa) rang and, on the finer grid,
+# blew up (measured), and softer leaflets (c = 10 kPa) stretched to three times their length
+# in systole. The stop's damping takes out the ringing of the closing impact.
 #
 # Why a stop: a closed 3D leaflet carries the diastolic load by circumferential tension between
 # its commissures. A 2D section has no such direction: a strip hinged at the wall can only bend,
@@ -105,8 +113,9 @@ def valve_2d_scene(spacing=0.1, time_step=5e-5, end_time=2.4, kernel="IB_4", out
 # have a one-sided tether (Boundary conditions/Stop): a point moves freely to the aortic side
 # of its closed position (along the closed leaflet's downstream normal n, the way the leaflet
 # opens) and is pushed back along n, with stiffness kappa_s, when pushed to the other side.
-# kappa_s = {stop:g} kPa/cm holds 80 mmHg with about {give_mm:.2f} mm of give and stays below the explicit
-# coupling's limit 25 rho dx / dt^2.
+# kappa_s = {stop:g} kPa/cm holds a uniform 80 mmHg with {give_mm:.2f} mm of give (measured: up to 2 mm at
+# the tips, where the jet through the gap pulls) and stays below the explicit coupling's limit
+# 25 rho dx / dt^2.
 #
 # Flows are per cm of depth. The paper's 0D parameters are scaled by the effective depth
 # D_eff = pi r / 2 = {r:.3f} cm (the channel's section 2 r D_eff is the annulus area pi r^2):

@@ -81,11 +81,11 @@ namespace valsalva::structure
     }
 
     /// The one-sided tether (Boundary conditions/Stop) at the quadrature points of one cell: energy
-    /// kappa_s/2 min(0, s)^2 with s = d.n, its residual kappa_s min(0, s) n phi_i and tangent
-    /// kappa_s n_a n_b phi_i phi_j where s < 0. Returns the cell's energy.
+    /// kappa_s/2 min(0, s)^2 with s = d.n, its residual (kappa_s s + eta_s U.n) n phi_i and tangent
+    /// kappa_s n_a n_b phi_i phi_j where s < 0 (in contact). Returns the cell's energy.
     template <int dim>
     double add_stop_terms(const PartBoundaryConditions &conditions, const std::vector<Vector<double>> &d_values,
-                          const FEValues<dim> &fe_values, const std::vector<unsigned int> &component,
+                          const std::vector<Vector<double>> &U_values, const FEValues<dim> &fe_values, const std::vector<unsigned int> &component,
                           Vector<double> &local_r, FullMatrix<double> *K)
     {
       const double   kappa = conditions.stop_stiffness;
@@ -94,9 +94,12 @@ namespace valsalva::structure
       const unsigned n      = component.size();
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
-          double s = 0;
+          double s = 0, U_n = 0;
           for (unsigned int c = 0; c < dim; ++c)
-            s += d_values[q][c] * n_[c];
+            {
+              s += d_values[q][c] * n_[c];
+              U_n += U_values[q][c] * n_[c];
+            }
           if (s >= 0)
             continue;
           const double dx = fe_values.JxW(q);
@@ -104,7 +107,7 @@ namespace valsalva::structure
           for (unsigned int i = 0; i < n; ++i)
             {
               const double phi_i = fe_values.shape_value(i, q);
-              local_r(i) += kappa * s * n_[component[i]] * phi_i * dx;
+              local_r(i) += (kappa * s + conditions.stop_damping * U_n) * n_[component[i]] * phi_i * dx;
               if (K)
                 for (unsigned int j = 0; j < n; ++j)
                   (*K)(i, j) += kappa * n_[component[i]] * n_[component[j]] * phi_i * fe_values.shape_value(j, q) * dx;
@@ -231,7 +234,8 @@ namespace valsalva::structure
               if (conditions_.stop_stiffness > 0)
                 {
                   fe_values.get_function_values(d, d_values);
-                  energy += add_stop_terms<dim>(conditions_, d_values, fe_values, component, local_r, K);
+                  fe_values.get_function_values(U, U_values);
+                  energy += add_stop_terms<dim>(conditions_, d_values, U_values, fe_values, component, local_r, K);
                 }
               for (const unsigned int f : cell->face_indices())
                 if (cell->face(f)->at_boundary())

@@ -32,6 +32,9 @@ namespace valsalva::structure
                       "per reference volume; it moves freely along n. A 2D valve's stand-in for the "
                       "circumferential tension that carries a closed 3D leaflet's load: the leaflets are "
                       "meshed closed and cannot be pushed back through their closed position.");
+    prm.declare_entry("Damping", "0", Patterns::Double(),
+                      "eta_s of the stop's damping -eta_s (U.n) n while in contact, kPa s/cm: it takes "
+                      "out the ringing of a leaflet that the diastolic load slams onto its stop.");
     prm.declare_entry("Direction", "1, 0, 0", Patterns::Anything(),
                       "n, the direction the part may move in freely (normalised; dim components), e.g. "
                       "the forward flow direction for a valve's leaflets.");
@@ -66,6 +69,7 @@ namespace valsalva::structure
     prm.leave_subsection();
     prm.enter_subsection("Stop");
     stop_stiffness = get_positive(prm, "Stiffness", path + "/Stop", true) * units::kPa;
+    stop_damping   = get_positive(prm, "Damping", path + "/Stop", true) * units::kPa;
     const std::string direction = prm.get("Direction");
     const auto        pieces    = split_and_trim(direction, ',');
     stop_direction              = {{0, 0, 0}};

@@ -36,6 +36,7 @@ namespace valsalva::structure
     double tether_damping   = 0; ///< eta, dyn s/cm^4
     std::set<dealii::types::boundary_id> tether_ids; ///< empty: tether everywhere; else elements on these faces
     double                stop_stiffness = 0;         ///< kappa_s of the one-sided tether, dyn/cm^4
+    double                stop_damping   = 0;         ///< eta_s, dyn s/cm^4, while in contact
     std::array<double, 3> stop_direction = {{1, 0, 0}}; ///< n, unit: the direction the part moves freely
 
     static void declare_parameters(dealii::ParameterHandler &prm, const std::vector<dealii::types::boundary_id> &ids);
