@@ -136,7 +136,7 @@ end
 
 subsection Output
   set Field output interval = {output_interval}
-  set Progress interval     = {output_interval}
+  set Progress interval     = {max(output_interval, 400)}
 end
 
 subsection Checkpoints
@@ -217,4 +217,9 @@ end
 if __name__ == "__main__":
     with open("prm/valve_2d.prm", "w") as f:
         f.write(valve_2d_scene())
-    print("wrote prm/valve_2d.prm", file=sys.stderr)
+    # The default scene of scripts/run-demo: the valve from end-diastole through its opening to
+    # peak systole (6 minutes on 2 cores).
+    with open("prm/valve_2d_demo.prm", "w") as f:
+        f.write(valve_2d_scene(end_time=0.3, output="output/valve_2d_demo", output_interval=400,
+                               description="Demo: the 2D aortic valve opening, end-diastole to peak systole"))
+    print("wrote prm/valve_2d.prm and prm/valve_2d_demo.prm", file=sys.stderr)

@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""Accuracy against cost of the 2D aortic valve (prm/valve_2d.prm) over its first 0.3 s: the
+closed valve under the diastolic load, its opening and early systole.
+
+Three fluid resolutions (cells of 0.4, 0.2 and 0.1 cm in the straight channel; the leaflets'
+elements follow) and, at 0.2 cm, the leaflet kernels IB_3 and IB_6 against IB_4; same geometry,
+materials and dt = 2.5e-5 s. For each run: the forward volume through the valve up to 0.3 s,
+the backward (leak) volume while it is closed, the peak flow, the peak leaflet displacement and
+elastic energy, and the wall time; the finest run is the reference. Volumes are 2D volumes times
+the effective depth D_eff (ml, the scene's header). Writes doc/accuracy-cost-valve-2d.md and
+doc/accuracy-cost-valve-2d.png. One run per core, two at a time.
+
+    bench/valve_2d_accuracy.py [--reuse]   (from the repository root, after scripts/setup)
+"""
+import csv
+import json
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench" / "scenes"))
+from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
+
+VALSALVA = ROOT / "build" / "app" / "valsalva"
+WORK = ROOT / "output" / "bench_valve_2d_accuracy"
+END = 0.3
+RUNS = [  # tag, spacing, kernel
+    ("h0.4", 0.4, "IB_4"),
+    ("h0.2", 0.2, "IB_4"),
+    ("h0.2-IB_3", 0.2, "IB_3"),
+    ("h0.2-IB_6", 0.2, "IB_6"),
+    ("h0.1", 0.1, "IB_4"),
+]
+REFERENCE = "h0.1"
+
+
+def run(job):
+    tag, spacing, kernel = job
+    text = valve_2d_scene(spacing=spacing, kernel=kernel, end_time=END, output=str(WORK / tag), output_interval=0,
+                          description=f"valve 2D accuracy-cost: {tag}")
+    prm = WORK / f"{tag}.prm"
+    summary_file = WORK / tag / "summary.json"
+    if not ("--reuse" in sys.argv and prm.exists() and prm.read_text() == text and summary_file.exists()):
+        prm.write_text(text)
+        subprocess.run([str(VALSALVA), str(prm)], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
+    row = dict(tag=tag, spacing=spacing, kernel=kernel, status=summary["status"], wall=summary.get("wall_time", 0),
+               dofs=summary.get("dofs", 0))
+    if summary["status"] != "completed":
+        row["error"] = summary.get("error", "no summary").strip()[:200]
+        return row
+    rows = list(csv.DictReader(open(WORK / tag / "timeseries.csv")))
+    t = [float(r["time"]) for r in rows]
+    q = [EFFECTIVE_DEPTH * float(r["Q_in"]) for r in rows]
+    forward = sum(0.5 * (max(q[i], 0) + max(q[i - 1], 0)) * (t[i] - t[i - 1]) for i in range(1, len(t)))
+    backward = sum(0.5 * (max(-q[i], 0) + max(-q[i - 1], 0)) * (t[i] - t[i - 1]) for i in range(1, len(t)))
+    row.update(forward=forward, backward=backward, peak_flow=max(q),
+               displacement=max(float(r["leaflet-upper_max_displacement"]) for r in rows),
+               energy=max(float(r["leaflet-upper_elastic_energy"]) for r in rows))
+    return row
+
+
+def main():
+    WORK.mkdir(parents=True, exist_ok=True)
+    with ThreadPoolExecutor(2) as pool:
+        rows = list(pool.map(run, RUNS))
+    reference = next(r for r in rows if r["tag"] == REFERENCE)
+    quantities = [("forward", "forward volume (ml)"), ("backward", "leak volume (ml)"), ("peak_flow", "peak flow (ml/s)"),
+                  ("displacement", "peak leaflet displacement (cm)"), ("energy", "peak leaflet energy (erg/cm)")]
+    lines = ["# Accuracy against cost: the 2D aortic valve", "",
+             f"`bench/valve_2d_accuracy.py`: `prm/valve_2d.prm` from t = 0 to {END} s (closed under the diastolic load, "
+             "opening, early systole) at three fluid resolutions and three leaflet kernels, dt = 2.5e-5 s, one core per "
+             f"run (two runs at a time on the machine of doc/performance.md). Reference: the finest run ({REFERENCE}). "
+             "Volumes are 2D volumes times D_eff (ml).", "",
+             "| run | DoFs | wall time (s) | " + " | ".join(q[1] for q in quantities) + " |",
+             "|---|---|---|" + "---|" * len(quantities)]
+    for r in rows:
+        if r["status"] != "completed":
+            lines.append(f"| {r['tag']} | {r['dofs']} | {r['wall']:.0f} | failed: {r.get('error', '')} |" + " |" * (len(quantities) - 1))
+            continue
+        cells = []
+        for key, _ in quantities:
+            if reference["status"] == "completed" and r is not reference and reference[key] != 0:
+                cells.append(f"{r[key]:.3g} ({100 * (r[key] - reference[key]) / abs(reference[key]):+.0f} %)")
+            else:
+                cells.append(f"{r[key]:.3g}")
+        lines.append(f"| {r['tag']} | {r['dofs']} | {r['wall']:.0f} | " + " | ".join(cells) + " |")
+    lines += ["", "![error against wall time](accuracy-cost-valve-2d.png)", ""]
+    plot(rows, reference)
+    (ROOT / "doc" / "accuracy-cost-valve-2d.md").write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+def plot(rows, reference):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    done = [r for r in rows if r["status"] == "completed" and r is not reference]
+    if reference["status"] == "completed":
+        for key, label in [("forward", "forward volume"), ("backward", "leak volume"), ("displacement", "leaflet displacement")]:
+            ax.loglog([r["wall"] for r in done], [abs(r[key] - reference[key]) / abs(reference[key]) + 1e-4 for r in done],
+                      "o", label=label)
+        for r in done:
+            ax.annotate(r["tag"], (r["wall"], abs(r["forward"] - reference["forward"]) / abs(reference["forward"]) + 1e-4),
+                        fontsize=7)
+    ax.set_xlabel("wall time (s)")
+    ax.set_ylabel(f"relative difference from {REFERENCE}")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(ROOT / "doc" / "accuracy-cost-valve-2d.png", dpi=100)
+
+
+if __name__ == "__main__":
+    main()
