@@ -8,9 +8,9 @@ materials and dt = 2.5e-5 s. For each run: the forward volume through the valve 
 the backward (leak) volume while it is closed, the peak flow, the peak leaflet displacement and
 elastic energy, and the wall time; the finest run is the reference. Volumes are 2D volumes times
 the effective depth D_eff (ml, the scene's header). Writes doc/accuracy-cost-valve-2d.md and
-doc/accuracy-cost-valve-2d.png. One run per core, two at a time.
+doc/accuracy-cost-valve-2d.png. One run per core, two at a time (--jobs).
 
-    bench/valve_2d_accuracy.py [--reuse]   (from the repository root, after scripts/setup)
+    bench/valve_2d_accuracy.py [--reuse] [--jobs N]   (from the repository root, after scripts/setup)
 """
 import csv
 import json
@@ -33,7 +33,7 @@ RUNS = [  # tag, spacing, kernel
     ("h0.2-IB_6", 0.2, "IB_6"),
     ("h0.1", 0.1, "IB_4"),
 ]
-REFERENCE = "h0.1"
+PREFERRED_REFERENCE = "h0.1"
 
 
 def run(job):
@@ -64,15 +64,20 @@ def run(job):
 
 def main():
     WORK.mkdir(parents=True, exist_ok=True)
-    with ThreadPoolExecutor(2) as pool:
+    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 2
+    with ThreadPoolExecutor(jobs) as pool:
         rows = list(pool.map(run, RUNS))
-    reference = next(r for r in rows if r["tag"] == REFERENCE)
+    # The finest run is the reference; if it failed, the finest completed one with the default kernel.
+    completed = [r for r in rows if r["status"] == "completed" and r["kernel"] == "IB_4"]
+    reference = next((r for r in rows if r["tag"] == PREFERRED_REFERENCE and r["status"] == "completed"),
+                     min(completed, key=lambda r: r["spacing"]))
     quantities = [("forward", "forward volume (ml)"), ("backward", "leak volume (ml)"), ("peak_flow", "peak flow (ml/s)"),
                   ("displacement", "peak leaflet displacement (cm)"), ("energy", "peak leaflet energy (erg/cm)")]
     lines = ["# Accuracy against cost: the 2D aortic valve", "",
              f"`bench/valve_2d_accuracy.py`: `prm/valve_2d.prm` from t = 0 to {END} s (closed under the diastolic load, "
              "opening, early systole) at three fluid resolutions and three leaflet kernels, dt = 2.5e-5 s, one core per "
-             f"run (two runs at a time on the machine of doc/performance.md). Reference: the finest run ({REFERENCE}). "
+             f"run (two runs at a time on the machine of doc/performance.md). Reference: {reference['tag']}, the finest "
+             "completed run with IB_4; differences from it in brackets. "
              "Volumes are 2D volumes times D_eff (ml).", "",
              "| run | DoFs | wall time (s) | " + " | ".join(q[1] for q in quantities) + " |",
              "|---|---|---|" + "---|" * len(quantities)]
@@ -94,6 +99,7 @@ def main():
 
 
 def plot(rows, reference):
+    """Relative difference from the reference against wall time, per quantity."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -107,7 +113,7 @@ def plot(rows, reference):
             ax.annotate(r["tag"], (r["wall"], abs(r["forward"] - reference["forward"]) / abs(reference["forward"]) + 1e-4),
                         fontsize=7)
     ax.set_xlabel("wall time (s)")
-    ax.set_ylabel(f"relative difference from {REFERENCE}")
+    ax.set_ylabel(f"relative difference from {reference['tag']}")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()

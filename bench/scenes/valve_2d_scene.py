@@ -45,7 +45,7 @@ def leaflet_map(mirror, tip_y):
                                   f"{sign * HALF_WIDTH} + {ty:.6f}*x + {ny:.6f}*(y - {t2})")
 
 
-def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y):
+def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y, stop_offset):
     root, length, aortic, transformation = leaflet_map(mirror, tip_y)
     return f"""  subsection Part {name}
     set Element = Q2
@@ -70,7 +70,7 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
       subsection Stop
         set Stiffness = {stop:g}
         set Damping   = {stop_damping:g}
-        set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
+{f"        set Offset    = {stop_offset:.4f}" + chr(10) if stop_offset else ""}        set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
       end
     end
   end
@@ -78,15 +78,19 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
 
 
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
-                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.1, source_resistance=0.05, output_interval=800,
+                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.1, close_gap=False, source_resistance=0.05, output_interval=800,
                    description="2D aortic valve"):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart)."""
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
     r = EFFECTIVE_DEPTH
     leaflet_cells = max(4, round(1.4 / spacing))
-    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y)
-             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y))
+    # close_gap: the stops engage only once the tips' inner corners have reached the axis.
+    root, length, aortic, _ = leaflet_map(False, tip_y)
+    corner_y = tip_y - LEAFLET_THICKNESS / 2 * abs(aortic[1])
+    stop_offset = corner_y / abs(aortic[1]) if close_gap else 0.0
+    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset)
+             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset))
     give_mm = 80 * 1333.2 / (LEAFLET_THICKNESS * stop * 1e4) * 10
     return f"""# A 2D aortic valve: two leaflets in a channel with sinuses, driven by the idealised LV pressure
 # through the source resistance and loaded by the three-element Windkessel, for several cardiac

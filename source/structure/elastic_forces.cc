@@ -81,7 +81,7 @@ namespace valsalva::structure
     }
 
     /// The one-sided tether (Boundary conditions/Stop) at the quadrature points of one cell: energy
-    /// kappa_s/2 min(0, s)^2 with s = d.n, its residual (kappa_s s + eta_s U.n) n phi_i and tangent
+    /// kappa_s/2 min(0, s)^2 with s = d.n + offset, its residual (kappa_s s + eta_s U.n) n phi_i and tangent
     /// kappa_s n_a n_b phi_i phi_j where s < 0 (in contact). Returns the cell's energy.
     template <int dim>
     double add_stop_terms(const PartBoundaryConditions &conditions, const std::vector<Vector<double>> &d_values,
@@ -94,7 +94,7 @@ namespace valsalva::structure
       const unsigned n      = component.size();
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
-          double s = 0, U_n = 0;
+          double s = conditions.stop_offset, U_n = 0;
           for (unsigned int c = 0; c < dim; ++c)
             {
               s += d_values[q][c] * n_[c];

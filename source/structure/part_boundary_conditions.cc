@@ -35,6 +35,11 @@ namespace valsalva::structure
     prm.declare_entry("Damping", "0", Patterns::Double(),
                       "eta_s of the stop's damping -eta_s (U.n) n while in contact, kPa s/cm: it takes "
                       "out the ringing of a leaflet that the diastolic load slams onto its stop.");
+    prm.declare_entry("Offset", "0", Patterns::Double(0),
+                      "delta, cm: how far a point may move against n before the stop engages (force "
+                      "kappa_s max(0, -(chi - X).n - delta) n). A valve meshed with a gap between its "
+                      "leaflets' tips closes it under load: the tips meet, and their elasticity parts "
+                      "them again when the valve opens.");
     prm.declare_entry("Direction", "1, 0, 0", Patterns::Anything(),
                       "n, the direction the part may move in freely (normalised; dim components), e.g. "
                       "the forward flow direction for a valve's leaflets.");
@@ -70,6 +75,7 @@ namespace valsalva::structure
     prm.enter_subsection("Stop");
     stop_stiffness = get_positive(prm, "Stiffness", path + "/Stop", true) * units::kPa;
     stop_damping   = get_positive(prm, "Damping", path + "/Stop", true) * units::kPa;
+    stop_offset    = prm.get_double("Offset");
     const std::string direction = prm.get("Direction");
     const auto        pieces    = split_and_trim(direction, ',');
     stop_direction              = {{0, 0, 0}};

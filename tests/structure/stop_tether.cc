@@ -6,6 +6,8 @@
 // kappa_s V min(0, a.n)^2 / 2 (the elastic force and energy of a rigid translation are zero):
 //   a = (0.01, -0.02): a.n = -0.01, force (600, 800) dyn, energy 5 erg (kappa_s = 1e5);
 //   a = (0.02, 0.01): a.n = 0.02 (downstream), no force; a = (-0.04, 0.03): a.n = 0, no force.
+// With an offset delta = 0.004 cm the stop engages only past -delta: a = (0.01, -0.02) then gives
+// the force -kappa_s V (a.n + delta) n = (360, 480) dyn and energy 1.8 erg.
 // Exact up to round-off (Q2 reproduces the constant displacement). The tangent's consistency
 // with these forces is checked in elastic_forces_consistency. A zero Direction is an error that
 // names the entry.
@@ -49,6 +51,18 @@ int main(int argc, char **argv)
       out() << "a = (" << a[0] << ", " << a[1] << "): ";
       check_range("|energy - expected| (erg)", std::abs(energy - expected_energy), 0, 1e-9);
     }
+
+  conditions.stop_offset = 0.004;
+  {
+    const ElasticForces<2> with_offset(part, materials, fibres, conditions);
+    part.set_displacement(rigid_translation<2>(part, Tensor<1, 2>({0.01, -0.02})));
+    auto         f      = part.make_vector();
+    const double energy = with_offset.nodal_forces(part.displacement(), part.velocity(), f);
+    out() << "offset 0.004: ";
+    check_range("|force - expected| (dyn)", (total_force<2>(part, f) - Tensor<1, 2>({360, 480})).norm(), 0, 1e-9);
+    out() << "offset 0.004: ";
+    check_range("|energy - expected| (erg)", std::abs(energy - 1.8), 0, 1e-9);
+  }
 
   ParameterHandler prm;
   PartBoundaryConditions::declare_parameters(prm, {});

@@ -37,6 +37,7 @@ namespace valsalva::structure
     std::set<dealii::types::boundary_id> tether_ids; ///< empty: tether everywhere; else elements on these faces
     double                stop_stiffness = 0;         ///< kappa_s of the one-sided tether, dyn/cm^4
     double                stop_damping   = 0;         ///< eta_s, dyn s/cm^4, while in contact
+    double                stop_offset    = 0;         ///< delta, cm: free travel against n
     std::array<double, 3> stop_direction = {{1, 0, 0}}; ///< n, unit: the direction the part moves freely
 
     static void declare_parameters(dealii::ParameterHandler &prm, const std::vector<dealii::types::boundary_id> &ids);
