@@ -2,6 +2,8 @@
 Run from the top folder: /usr/bin/python3 bench/scenes/aortic_root_scenes.py"""
 import sys
 
+from scene_blocks import BLOOD, circulation_boundaries, no_slip
+
 def leaflet(k, kernel="IB_6"):
     return f'''  subsection Part leaflet-{k}
     set Element = P2
@@ -72,12 +74,7 @@ subsection Checkpoints
 end
 
 subsection Fluid
-  # Blood: rho 1 g/cm^3, mu 4 cP.
-  set Density                = 1
-  set Viscosity              = 0.04
-  set Velocity degree        = 2
-  set Grad-div stabilization = 1
-  subsection Mesh
+''' + BLOOD + f'''  subsection Mesh
     # The paper's 5.5 x 5.5 x 11 cm box in the model's root frame (annulus centre at the
     # origin, z along the root's axis; the wall's inlet cut is the plane z = -1).
     set Generator           = subdivided_hyper_rectangle
@@ -90,17 +87,7 @@ subsection Fluid
   subsection Boundary conditions
     # colorize: 0/1 x = -+2.75, 2/3 y = -+2.75, 4/5 z = -1 and 10.
     set Boundary ids = 0, 1, 2, 3, 4, 5, 6
-''' + "".join(f"    subsection Boundary {i}\n      set Type = no-slip\n    end\n" for i in range(5)) + f'''    subsection Boundary 5
-      set Type                   = circulation
-      set Tangential velocity    = zero
-      set Backflow stabilization = 1
-    end
-    subsection Boundary 6
-      set Type                   = circulation
-      set Tangential velocity    = zero
-      set Backflow stabilization = 1
-    end
-  end
+''' + no_slip(range(5)) + circulation_boundaries([5, 6]) + f'''  end
 end
 
 subsection Adaptive refinement

@@ -9,6 +9,8 @@ their tips meeting on the axis."""
 import math
 import sys
 
+from scene_blocks import BLOOD, circulation_boundaries, no_slip
+
 HALF_WIDTH = 1.2          # annulus radius, cm
 SINUS_DEPTH, SINUS_LENGTH = 0.5, 2.0
 CHANNEL = (-1.6, 6.4)     # inlet and outlet, x in cm
@@ -148,12 +150,7 @@ subsection Checkpoints
 end
 
 subsection Fluid
-  # Blood: rho 1 g/cm^3, mu 4 cP.
-  set Density                = 1
-  set Viscosity              = 0.04
-  set Velocity degree        = 2
-  set Grad-div stabilization = 1
-  subsection Mesh
+{BLOOD}  subsection Mesh
     # Cells of {spacing:g} cm in the straight channel (Q2 nodes {spacing / 2:g} cm apart), stretched
     # across the sinuses. colorize: 0 the inlet, 1 the outlet, 2 and 3 the walls.
     set Generator           = subdivided_hyper_rectangle
@@ -162,23 +159,7 @@ subsection Fluid
   end
   subsection Boundary conditions
     set Boundary ids = 0, 1, 2, 3
-    subsection Boundary 0
-      set Type                   = circulation
-      set Tangential velocity    = zero
-      set Backflow stabilization = 1
-    end
-    subsection Boundary 1
-      set Type                   = circulation
-      set Tangential velocity    = zero
-      set Backflow stabilization = 1
-    end
-    subsection Boundary 2
-      set Type = no-slip
-    end
-    subsection Boundary 3
-      set Type = no-slip
-    end
-  end
+{circulation_boundaries([0, 1])}{no_slip([2, 3])}  end
 end
 
 subsection Circulation
