@@ -2,7 +2,7 @@
 Run from the top folder: /usr/bin/python3 bench/scenes/aortic_root_scenes.py"""
 import sys
 
-from scene_blocks import BLOOD, circulation_boundaries, no_slip
+from scene_blocks import BLOOD, circulation, circulation_boundaries, no_slip
 
 def leaflet(k, kernel="IB_6"):
     return f'''  subsection Part leaflet-{k}
@@ -99,28 +99,8 @@ subsection Adaptive refinement
   set Regions       = -2.25, -2.25, -1 : 2.25, 2.25, 4.5
 end
 
-subsection Circulation
-  set Coupling       = implicit
-  set Cycle duration = 0.8
-  set Boundary ids   = 5, 6
-  subsection Boundary 6
-    # P_in = P_LV(t) - R_src Q_in, R_src = 0.05 mmHg s/ml (the paper).
-    set Model             = source
-    set Waveform type     = table
-    set Waveform file     = data/circulation/lv_pressure_idealized.csv
-    set Interpolation     = monotone-cubic
-    set Source resistance = 0.05
-  end
-  subsection Boundary 5
-    # Stergiopulos' three-element Windkessel, type A (the paper).
-    set Model                     = windkessel
-    set Characteristic resistance = 0.033
-    set Peripheral resistance     = 0.79
-    set Compliance                = 1.75
-    set Initial pressure          = 80
-  end
-end
-
+{circulation(6, 5, source_comment="P_in = P_LV(t) - R_src Q_in, R_src = 0.05 mmHg s/ml (the paper).",
+             windkessel_comment="Stergiopulos' three-element Windkessel, type A (the paper).")}
 subsection Structure
   set Parts = wall, leaflet-1, leaflet-2, leaflet-3
   subsection Part wall

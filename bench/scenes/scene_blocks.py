@@ -20,3 +20,31 @@ def circulation_boundaries(ids):
       set Backflow stabilization = 1
     end
 """ for i in ids)
+
+
+def circulation(source_id, windkessel_id, source_resistance=0.05, depth=1.0, source_comment="", windkessel_comment=""):
+    """The Circulation section: the idealised LV pressure behind the source resistance at
+    @p source_id, the paper's three-element Windkessel at @p windkessel_id. A 2D scene passes its
+    effective depth: resistances times it, the compliance over it."""
+    return f"""subsection Circulation
+  set Coupling       = implicit
+  set Cycle duration = 0.8
+  set Boundary ids   = {', '.join(str(i) for i in sorted((source_id, windkessel_id)))}
+  subsection Boundary {source_id}
+    # {source_comment}
+    set Model             = source
+    set Waveform type     = table
+    set Waveform file     = data/circulation/lv_pressure_idealized.csv
+    set Interpolation     = monotone-cubic
+    set Source resistance = {source_resistance * depth:.5g}
+  end
+  subsection Boundary {windkessel_id}
+    # {windkessel_comment}
+    set Model                     = windkessel
+    set Characteristic resistance = {0.033 * depth:.5g}
+    set Peripheral resistance     = {0.79 * depth:.5g}
+    set Compliance                = {1.75 / depth:.5g}
+    set Initial pressure          = 80
+  end
+end
+"""

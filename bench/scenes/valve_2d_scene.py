@@ -9,7 +9,7 @@ their tips meeting on the axis."""
 import math
 import sys
 
-from scene_blocks import BLOOD, circulation_boundaries, no_slip
+from scene_blocks import BLOOD, circulation, circulation_boundaries, no_slip
 
 HALF_WIDTH = 1.2          # annulus radius, cm
 SINUS_DEPTH, SINUS_LENGTH = 0.5, 2.0
@@ -162,28 +162,9 @@ subsection Fluid
 {circulation_boundaries([0, 1])}{no_slip([2, 3])}  end
 end
 
-subsection Circulation
-  set Coupling       = implicit
-  set Cycle duration = 0.8
-  set Boundary ids   = 0, 1
-  subsection Boundary 0
-    # P_in = P_LV(t) - R_src Q_in; R_src = 0.05 mmHg s/ml (the paper) times D_eff.
-    set Model             = source
-    set Waveform type     = table
-    set Waveform file     = data/circulation/lv_pressure_idealized.csv
-    set Interpolation     = monotone-cubic
-    set Source resistance = {source_resistance * r:.5g}
-  end
-  subsection Boundary 1
-    # The paper's three-element Windkessel (type A), scaled by D_eff.
-    set Model                     = windkessel
-    set Characteristic resistance = {0.033 * r:.5g}
-    set Peripheral resistance     = {0.79 * r:.5g}
-    set Compliance                = {1.75 / r:.5g}
-    set Initial pressure          = 80
-  end
-end
-
+{circulation(0, 1, source_resistance, r,
+             "P_in = P_LV(t) - R_src Q_in; R_src = 0.05 mmHg s/ml (the paper) times D_eff.",
+             "The paper's three-element Windkessel (type A), scaled by D_eff.")}
 subsection Structure
   set Parts = leaflet-upper, leaflet-lower
 {parts}end
