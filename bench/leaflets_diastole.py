@@ -13,6 +13,7 @@ sinus; one solve per set costs about ten minutes on one core). --reuse reads a c
 summary.json of the same scene instead of running it again.
 """
 import json
+import os
 import re
 import subprocess
 import sys
@@ -70,6 +71,14 @@ def main():
                 f"{sum(s['newton_iterations'] for s in steps)} | {last['max_displacement_cm']:.4f} | "
                 f"{last['mean_fibre_stretch']:.4f} | {last['max_fibre_stretch']:.4f} | "
                 f"{last['max_von_mises_kPa']:.0f} | {last['mean_jacobian']:.4f} |")
+    sets = [run_["parameter_set"] for run_ in summary["runs"]]
+    folders = [str(WORK / s.replace(" ", "_")) for s in sets]
+    subprocess.run([str(ROOT / "scripts" / "render"), "leaflets"] + folders + ["--labels"] + sets +
+                   ["--title", "Leaflet under 80 mmHg, deformed shape (ParaView)",
+                    "--out", str(ROOT / "doc" / "leaflets-diastole.png")], check=True)
+    lines += ["", "The loaded leaflet of each set, seen face on, from its VTU output (`scripts/render leaflets "
+              + " ".join(os.path.relpath(f, ROOT) for f in folders) + "`; colours shared by the rows):", "",
+              "![displacement, fibre stretch and von Mises stress per set](leaflets-diastole.png)"]
     (ROOT / "doc" / "leaflets-diastole.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -4,7 +4,9 @@
 Runs prm/valve_2d.prm (or reads a finished run with --reuse) and writes doc/valve-2d.md and
 doc/valve-2d.png: per cycle the stroke volume, regurgitant volume, cardiac output, peak flow and
 aortic pressures (from summary.json, the circulation's own cycle accounting) plus the peak
-velocity and leaflet displacement (from timeseries.csv); the figure is scripts/plot-hemodynamics.
+velocity and leaflet displacement (from timeseries.csv); the figure is scripts/plot-hemodynamics,
+and doc/valve-2d-render.png (scripts/render flow, ParaView) shows the flow and the leaflets'
+stress over the first cycle.
 2D flows are per cm of depth; they are reported times the scene's effective depth
 D_eff = pi r / 2 (bench/scenes/valve_2d_scene.py), i.e. as ml for a valve of the annulus area.
 
@@ -84,6 +86,15 @@ def main():
         a, b = complete[-2]["net_volume_ml"], complete[-1]["net_volume_ml"]
         lines += ["", f"Net stroke volume change between the last two complete cycles: {100 * abs(b - a) / abs(b):.1f} %."]
     lines += ["", "![pressures, flows and leaflet displacement](valve-2d.png)", ""]
+    # The first cycle: end-diastole, opening, peak systole, closure, diastole.
+    render_times = ["0", "0.08", "0.2", "0.36", "0.6"]
+    subprocess.run([str(ROOT / "scripts" / "render"), "flow", str(OUTPUT), "--times"] + render_times +
+                   ["--title", "2D valve, first cycle: flow speed and leaflet stress",
+                    "--out", str(ROOT / "doc" / "valve-2d-render.png")], check=True)
+    lines += ["The first cycle in ParaView (`scripts/render flow output/valve_2d --times "
+              + " ".join(render_times) + "`): the fluid's speed with the leaflets (white), and the "
+              "leaflets alone coloured by von Mises stress.", "",
+              "![flow and leaflet stress over the first cycle](valve-2d-render.png)", ""]
     (ROOT / "doc" / "valve-2d.md").write_text("\n".join(lines))
     print("\n".join(lines))
 
