@@ -31,24 +31,42 @@ def sinus_map():
             f"{SINUS_DEPTH}*sin(pi*x/{SINUS_LENGTH})^2 : 0) / {HALF_WIDTH})")
 
 
-def leaflet_map(mirror, tip_y):
+def rotated(v, angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return (c * v[0] - s * v[1], s * v[0] + c * v[1])
+
+
+def leaflet_map(mirror, tip_y, open_angle=0.0):
     """The leaflet is meshed as [s0, L] x [0, t] (s along it from the hinge (0, +-r) to the tip,
-    r across) and mapped onto the closed position; s0 keeps its root corners ROOT_GAP inside
-    the channel. Returns s0, L, the closed leaflet's downstream normal and the map."""
+    r across) and mapped onto its reference position: the closed position, swung open about the
+    hinge by open_angle (radians, towards the wall). s0 keeps its root corners ROOT_GAP inside
+    the channel. Returns s0, L, the closed leaflet's downstream normal n, the map, and the
+    stop's offset delta(X) = (X - X_closed(X)).n as an expression (0 for open_angle 0)."""
     sign = -1 if mirror else 1
     dx, dy = TIP_X, sign * (tip_y - HALF_WIDTH)
     length = math.hypot(dx, dy)
-    tx, ty = dx / length, dy / length
-    nx, ny = -ty, tx  # rotated by +90 degrees, so that the map keeps the cells' orientation
+    closed_t = (dx / length, dy / length)
+    closed_n = (-closed_t[1], closed_t[0])  # rotated by +90 degrees: the map keeps the cells' orientation
+    aortic = closed_n if not mirror else (-closed_n[0], -closed_n[1])
+    opening = sign * open_angle  # the upper leaflet opens counter-clockwise
+    (tx, ty), (nx, ny) = rotated(closed_t, opening), rotated(closed_n, opening)
     t2 = LEAFLET_THICKNESS / 2
     root = (ROOT_GAP + t2 * abs(ny)) / abs(ty)
-    aortic = (nx, ny) if not mirror else (-nx, -ny)
+    hinge_y = sign * HALF_WIDTH
+    # X_closed = H + R(-opening) (X - H), so delta = (X - H).(n - R(opening) n): linear in X.
+    back = rotated(aortic, opening)
+    vx, vy = aortic[0] - back[0], aortic[1] - back[1]
+    offset = f"{vx:.6f}*x + {vy:.6f}*(y {'-' if hinge_y > 0 else '+'} {HALF_WIDTH})" if open_angle else "0"
     return root, length, aortic, (f"{tx:.6f}*x + {nx:.6f}*(y - {t2}); "
-                                  f"{sign * HALF_WIDTH} + {ty:.6f}*x + {ny:.6f}*(y - {t2})")
+                                  f"{hinge_y} + {ty:.6f}*x + {ny:.6f}*(y - {t2})"), offset
 
 
-def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y, stop_offset):
-    root, length, aortic, transformation = leaflet_map(mirror, tip_y)
+def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y, stop_offset, open_angle):
+    root, length, aortic, transformation, open_offset = leaflet_map(mirror, tip_y, open_angle)
+    if open_angle:
+        stop_offset = f"{stop_offset:.4f} + {open_offset}" if stop_offset else open_offset
+    elif stop_offset:
+        stop_offset = f"{stop_offset:.4f}"
     return f"""  subsection Part {name}
     set Element = Q2
     subsection Mesh
@@ -72,7 +90,7 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
       subsection Stop
         set Stiffness = {stop:g}
         set Damping   = {stop_damping:g}
-{f"        set Offset    = {stop_offset:.4f}" + chr(10) if stop_offset else ""}        set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
+{f"        set Offset    = {stop_offset}" + chr(10) if stop_offset else ""}        set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
       end
     end
   end
@@ -80,7 +98,7 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
 
 
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
-                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.1, close_gap=False, source_resistance=0.05, output_interval=800,
+                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.1, close_gap=False, open_angle=0.0, source_resistance=0.05, output_interval=800,
                    description="2D aortic valve"):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart)."""
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
@@ -88,12 +106,12 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
     r = EFFECTIVE_DEPTH
     leaflet_cells = max(4, round(1.4 / spacing))
     # close_gap: the stops engage only once the tips' inner corners have reached the axis.
-    root, length, aortic, _ = leaflet_map(False, tip_y)
+    root, length, aortic, _, _ = leaflet_map(False, tip_y)
     corner_y = tip_y - LEAFLET_THICKNESS / 2 * abs(aortic[1])
     stop_offset = corner_y / abs(aortic[1]) if close_gap else 0.0
-    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset)
-             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset))
-    give_mm = 80 * 1333.2 / (LEAFLET_THICKNESS * stop * 1e4) * 10
+    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset, open_angle)
+             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset, open_angle))
+    give_mm = 80 * 1333.2 / (LEAFLET_THICKNESS * stop * 1e4) * 10 if stop else float("inf")
     return f"""# A 2D aortic valve: two leaflets in a channel with sinuses, driven by the idealised LV pressure
 # through the source resistance and loaded by the three-element Windkessel, for several cardiac
 # cycles. Written by bench/scenes/valve_2d_scene.py (edit that, not this file).

@@ -81,7 +81,7 @@ namespace valsalva::structure
     }
 
     /// The one-sided tether (Boundary conditions/Stop) at the quadrature points of one cell: energy
-    /// kappa_s/2 min(0, s)^2 with s = d.n + offset, its residual (kappa_s s + eta_s U.n) n phi_i and tangent
+    /// kappa_s/2 min(0, s)^2 with s = d.n + offset(X), its residual (kappa_s s + eta_s U.n) n phi_i and tangent
     /// kappa_s n_a n_b phi_i phi_j where s < 0 (in contact). Returns the cell's energy.
     template <int dim>
     double add_stop_terms(const PartBoundaryConditions &conditions, const std::vector<Vector<double>> &d_values,
@@ -94,7 +94,8 @@ namespace valsalva::structure
       const unsigned n      = component.size();
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
-          double s = conditions.stop_offset, U_n = 0;
+          const Point<dim> &X = fe_values.quadrature_point(q);
+          double s = conditions.stop_offset(X[0], dim > 1 ? X[1] : 0.0, dim > 2 ? X[2] : 0.0), U_n = 0;
           for (unsigned int c = 0; c < dim; ++c)
             {
               s += d_values[q][c] * n_[c];
@@ -155,8 +156,10 @@ namespace valsalva::structure
   {
     const FiniteElement<dim> &fe = part_.fe();
     const unsigned int        n  = fe.n_dofs_per_cell();
+    // The stop's offset is a function of the reference point.
     FEValues<dim>             fe_values(part_.mapping(), fe, part_.quadrature(),
-                                        update_values | update_gradients | update_JxW_values);
+                                        update_values | update_gradients | update_JxW_values |
+                                          (conditions_.stop_stiffness > 0 ? update_quadrature_points : update_default));
     FEValues<dim>             reduced(part_.mapping(), fe, part_.reduced_quadrature(), update_gradients | update_JxW_values);
     FEFaceValues<dim>         face_values(part_.mapping(), fe, part_.face_quadrature(),
                                           update_values | update_gradients | update_normal_vectors | update_JxW_values);

@@ -3,6 +3,10 @@
 #include <valsalva/base/units.h>
 #include <valsalva/structure/part_boundary_conditions.h>
 
+#include <deal.II/base/function_parser.h>
+
+#include <memory>
+
 namespace valsalva::structure
 {
   using namespace dealii;
@@ -35,11 +39,12 @@ namespace valsalva::structure
     prm.declare_entry("Damping", "0", Patterns::Double(),
                       "eta_s of the stop's damping -eta_s (U.n) n while in contact, kPa s/cm: it takes "
                       "out the ringing of a leaflet that the diastolic load slams onto its stop.");
-    prm.declare_entry("Offset", "0", Patterns::Double(0),
-                      "delta, cm: how far a point may move against n before the stop engages (force "
-                      "kappa_s max(0, -(chi - X).n - delta) n). A valve meshed with a gap between its "
-                      "leaflets' tips closes it under load: the tips meet, and their elasticity parts "
-                      "them again when the valve opens.");
+    prm.declare_entry("Offset", "0", Patterns::Anything(),
+                      "delta(X), cm: how far a point may move against n before the stop engages (force "
+                      "kappa_s max(0, -(chi - X).n - delta) n); a number, or an expression of the reference "
+                      "coordinates x, y (, z). The stop sits on the plane through X - delta(X) n: for a "
+                      "leaflet meshed open and stopped in its closed position, delta(X) = (X - X_closed(X)).n, "
+                      "which is linear in X when the closed position is a rotation of the open one.");
     prm.declare_entry("Direction", "1, 0, 0", Patterns::Anything(),
                       "n, the direction the part may move in freely (normalised; dim components), e.g. "
                       "the forward flow direction for a valve's leaflets.");
@@ -62,6 +67,25 @@ namespace valsalva::structure
     return parse_boundary_ids("Boundary ids", prm.get("Boundary ids"));
   }
 
+  namespace
+  {
+    /// The Stop/Offset entry as a function of the reference point: a parsed expression of x, y, z.
+    std::function<double(double, double, double)> parse_offset(const std::string &expression, const std::string &entry)
+    {
+      auto function = std::make_shared<FunctionParser<3>>(1);
+      try
+        {
+          function->initialize("x, y, z", expression, {{"pi", numbers::PI}});
+          function->value(Point<3>());
+        }
+      catch (...)
+        {
+          AssertThrow(false, ExcInvalidEntry(entry, expression, "give a number or an expression of x, y, z in cm, e.g. 0.01 or 0.02*(x - 0.5)"));
+        }
+      return [function](double x, double y, double z) { return function->value(Point<3>(x, y, z)); };
+    }
+  } // namespace
+
   void PartBoundaryConditions::parse_parameters(ParameterHandler &prm, const std::string &path)
   {
     conditions.clear();
@@ -75,7 +99,7 @@ namespace valsalva::structure
     prm.enter_subsection("Stop");
     stop_stiffness = get_positive(prm, "Stiffness", path + "/Stop", true) * units::kPa;
     stop_damping   = get_positive(prm, "Damping", path + "/Stop", true) * units::kPa;
-    stop_offset    = prm.get_double("Offset");
+    stop_offset    = parse_offset(prm.get("Offset"), path + "/Stop/Offset");
     const std::string direction = prm.get("Direction");
     const auto        pieces    = split_and_trim(direction, ',');
     stop_direction              = {{0, 0, 0}};

@@ -7,10 +7,14 @@
 //   a = (0.01, -0.02): a.n = -0.01, force (600, 800) dyn, energy 5 erg (kappa_s = 1e5);
 //   a = (0.02, 0.01): a.n = 0.02 (downstream), no force; a = (-0.04, 0.03): a.n = 0, no force.
 // With an offset delta = 0.004 cm the stop engages only past -delta: a = (0.01, -0.02) then gives
-// the force -kappa_s V (a.n + delta) n = (360, 480) dyn and energy 1.8 erg.
+// the force -kappa_s V (a.n + delta) n = (360, 480) dyn and energy 1.8 erg. An offset that
+// varies with the reference point, delta(X) = 0.004 x (read from "set Offset = 0.004*x"), keeps
+// s = a.n + delta = -0.01 + 0.004 x < 0 on the whole square: force -kappa_s int s dX n =
+// kappa_s 0.008 n = (480, 640) dyn, energy kappa_s/2 int s^2 dX = kappa_s/2 (1e-4 - 4e-5 +
+// 1.6e-5/3) = 3.266667 erg (the quadrature integrates the quadratic exactly).
 // Exact up to round-off (Q2 reproduces the constant displacement). The tangent's consistency
 // with these forces is checked in elastic_forces_consistency. A zero Direction is an error that
-// names the entry.
+// names the entry, as does an Offset that is not an expression.
 #include <valsalva/base/units.h>
 #include <valsalva/structure/elastic_forces.h>
 
@@ -52,7 +56,7 @@ int main(int argc, char **argv)
       check_range("|energy - expected| (erg)", std::abs(energy - expected_energy), 0, 1e-9);
     }
 
-  conditions.stop_offset = 0.004;
+  conditions.stop_offset = [](double, double, double) { return 0.004; };
   {
     const ElasticForces<2> with_offset(part, materials, fibres, conditions);
     part.set_displacement(rigid_translation<2>(part, Tensor<1, 2>({0.01, -0.02})));
@@ -62,6 +66,31 @@ int main(int argc, char **argv)
     check_range("|force - expected| (dyn)", (total_force<2>(part, f) - Tensor<1, 2>({360, 480})).norm(), 0, 1e-9);
     out() << "offset 0.004: ";
     check_range("|energy - expected| (erg)", std::abs(energy - 1.8), 0, 1e-9);
+  }
+
+  {
+    ParameterHandler prm;
+    PartBoundaryConditions::declare_parameters(prm, {});
+    prm.parse_input_from_string("subsection Stop\n set Stiffness = 10\n set Direction = 0.6, 0.8\n set Offset = 0.004*x\nend\n");
+    PartBoundaryConditions linear;
+    linear.parse_parameters(prm, "Structure/Part square/Boundary conditions");
+    const ElasticForces<2> with_linear_offset(part, materials, fibres, linear);
+    part.set_displacement(rigid_translation<2>(part, Tensor<1, 2>({0.01, -0.02})));
+    auto         f      = part.make_vector();
+    const double energy = with_linear_offset.nodal_forces(part.displacement(), part.velocity(), f);
+    out() << "offset 0.004 x: ";
+    check_range("|force - expected| (dyn)", (total_force<2>(part, f) - Tensor<1, 2>({480, 640})).norm(), 0, 1e-9);
+    out() << "offset 0.004 x: ";
+    check_range("|energy - expected| (erg)", std::abs(energy - 0.5e5 * (1e-4 - 4e-5 + 1.6e-5 / 3)), 0, 1e-9);
+
+    ParameterHandler bad;
+    PartBoundaryConditions::declare_parameters(bad, {});
+    bad.parse_input_from_string("subsection Stop\n set Offset = 0.004*q\nend\n");
+    PartBoundaryConditions rejected;
+    out() << "bad offset named: "
+          << yes_no(fails_naming([&] { rejected.parse_parameters(bad, "Structure/Part leaflet/Boundary conditions"); },
+                                 {"Structure/Part leaflet/Boundary conditions/Stop/Offset", "0.004*q"}))
+          << std::endl;
   }
 
   ParameterHandler prm;

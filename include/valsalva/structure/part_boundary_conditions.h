@@ -13,6 +13,7 @@
 #include <deal.II/base/types.h>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -37,7 +38,8 @@ namespace valsalva::structure
     std::set<dealii::types::boundary_id> tether_ids; ///< empty: tether everywhere; else elements on these faces
     double                stop_stiffness = 0;         ///< kappa_s of the one-sided tether, dyn/cm^4
     double                stop_damping   = 0;         ///< eta_s, dyn s/cm^4, while in contact
-    double                stop_offset    = 0;         ///< delta, cm: free travel against n
+    /// delta(X), cm: free travel against n at the reference point X = (x, y, z) (z = 0 in 2D)
+    std::function<double(double, double, double)> stop_offset = [](double, double, double) { return 0.0; };
     std::array<double, 3> stop_direction = {{1, 0, 0}}; ///< n, unit: the direction the part moves freely
 
     static void declare_parameters(dealii::ParameterHandler &prm, const std::vector<dealii::types::boundary_id> &ids);
