@@ -15,7 +15,7 @@ HALF_WIDTH = 1.2          # annulus radius, cm
 SINUS_DEPTH, SINUS_LENGTH = 0.5, 2.0
 CHANNEL = (-1.6, 6.4)     # inlet and outlet, x in cm
 TIP_X = 0.6               # the closed leaflets' tip centres are at (TIP_X, +-tip_y)
-LEAFLET_THICKNESS = 0.1
+LEAFLET_THICKNESS = 0.2  # cm, the default of valve_2d_scene(thickness)
 ROOT_GAP = 0.02           # between the leaflet's root and the wall, cm
 
 # A 2D channel carries flow per cm of depth. An effective depth D_eff = pi r / 2 gives the
@@ -36,7 +36,7 @@ def rotated(v, angle):
     return (c * v[0] - s * v[1], s * v[0] + c * v[1])
 
 
-def leaflet_map(mirror, tip_y, open_angle=0.0):
+def leaflet_map(mirror, tip_y, open_angle=0.0, thickness=LEAFLET_THICKNESS):
     """The leaflet is meshed as [s0, L] x [0, t] (s along it from the hinge (0, +-r) to the tip,
     r across) and mapped onto its reference position: the closed position, swung open about the
     hinge by open_angle (radians, towards the wall). s0 keeps its root corners ROOT_GAP inside
@@ -50,7 +50,7 @@ def leaflet_map(mirror, tip_y, open_angle=0.0):
     aortic = closed_n if not mirror else (-closed_n[0], -closed_n[1])
     opening = sign * open_angle  # the upper leaflet opens counter-clockwise
     (tx, ty), (nx, ny) = rotated(closed_t, opening), rotated(closed_n, opening)
-    t2 = LEAFLET_THICKNESS / 2
+    t2 = thickness / 2
     root = (ROOT_GAP + t2 * abs(ny)) / abs(ty)
     hinge_y = sign * HALF_WIDTH
     # X_closed = H + R(-opening) (X - H), so delta = (X - H).(n - R(opening) n): linear in X.
@@ -61,19 +61,15 @@ def leaflet_map(mirror, tip_y, open_angle=0.0):
                                   f"{hinge_y} + {ty:.6f}*x + {ny:.6f}*(y - {t2})"), offset
 
 
-def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y, stop_offset, open_angle):
-    root, length, aortic, transformation, open_offset = leaflet_map(mirror, tip_y, open_angle)
-    if open_angle:
-        stop_offset = f"{stop_offset:.4f} + {open_offset}" if stop_offset else open_offset
-    elif stop_offset:
-        stop_offset = f"{stop_offset:.4f}"
+def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y, open_angle, thickness):
+    root, length, aortic, transformation, stop_offset = leaflet_map(mirror, tip_y, open_angle, thickness)
     return f"""  subsection Part {name}
     set Element = Q2
     subsection Mesh
       # Boundary id 1: the root, by the wall; 0: the rest.
       set Generator           = subdivided_hyper_rectangle
-      set Generator arguments = {cells_along}, 1 : {root:.4f}, 0 : {length:.4f}, {LEAFLET_THICKNESS} : false
-      set Boundary id regions = 1 : {root - 0.01:.4f}, -0.01 : {root + 0.01:.4f}, {LEAFLET_THICKNESS + 0.01}
+      set Generator arguments = {cells_along}, 1 : {root:.4f}, 0 : {length:.4f}, {thickness:g} : false
+      set Boundary id regions = 1 : {root - 0.01:.4f}, -0.01 : {root + 0.01:.4f}, {thickness + 0.01:g}
       set Transformation      = {transformation}
     end
     set Material ids = 0
@@ -90,7 +86,7 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
       subsection Stop
         set Stiffness = {stop:g}
         set Damping   = {stop_damping:g}
-{f"        set Offset    = {stop_offset}" + chr(10) if stop_offset else ""}        set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
+{f"        set Offset    = {stop_offset}" + chr(10) if stop_offset != "0" else ""}        set Direction = {aortic[0]:.6f}, {aortic[1]:.6f}
       end
     end
   end
@@ -98,20 +94,21 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
 
 
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
-                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.1, close_gap=False, open_angle=0.0, source_resistance=0.05, output_interval=800,
-                   description="2D aortic valve"):
-    """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart)."""
+                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.05, open_degrees=25,
+                   thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve"):
+    """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
+    tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
+    meshed swung open by this angle about their hinges, and stopped in the closed position."""
+    open_angle = math.radians(open_degrees)
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
     r = EFFECTIVE_DEPTH
     leaflet_cells = max(4, round(1.4 / spacing))
-    # close_gap: the stops engage only once the tips' inner corners have reached the axis.
-    root, length, aortic, _, _ = leaflet_map(False, tip_y)
-    corner_y = tip_y - LEAFLET_THICKNESS / 2 * abs(aortic[1])
-    stop_offset = corner_y / abs(aortic[1]) if close_gap else 0.0
-    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset, open_angle)
-             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, stop_offset, open_angle))
-    give_mm = 80 * 1333.2 / (LEAFLET_THICKNESS * stop * 1e4) * 10 if stop else float("inf")
+    _, _, aortic, _, _ = leaflet_map(False, tip_y, thickness=thickness)
+    corner_y = tip_y - thickness / 2 * abs(aortic[1])  # the closed tips' inner corners
+    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, open_angle, thickness)
+             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, open_angle, thickness))
+    give_mm = 80 * 1333.2 / (thickness * stop * 1e4) * 10 if stop else float("inf")
     return f"""# A 2D aortic valve: two leaflets in a channel with sinuses, driven by the idealised LV pressure
 # through the source resistance and loaded by the three-element Windkessel, for several cardiac
 # cycles. Written by bench/scenes/valve_2d_scene.py (edit that, not this file).
@@ -120,11 +117,19 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
 # the annulus (x = 0) to the sinotubular junction (x = {SINUS_LENGTH}). Unlike the 3D model, its walls
 # are the fluid mesh's no-slip boundary, not an immersed tethered wall: in 2D an immersed wall
 # leaves fluid pockets between wall and box that connect the two sides of the valve through
-# the wall's leak, and its tether limits the time step. Two leaflets (Q2, {LEAFLET_THICKNESS} cm thick, c = {leaflet_modulus:g} kPa)
-# hinge at the annulus, meshed closed with their tips {2 * tip_y:g} cm apart, and anchored by a tether
-# in their row of elements by the wall. Closer tips are glued together by the kernels (they
-# share the interpolated velocity): with touching tips the two leaflets bulged downstream as
-# one membrane and the valve did not open (measured). The gap is the closed valve's main leak.
+# the wall's leak, and its tether limits the time step.
+#
+# Leaflets: Q2, {thickness:g} cm thick, neo-Hookean c = {leaflet_modulus:g} kPa, hinged at the annulus and anchored by
+# a tether in their row of elements by the wall. They are meshed half open, swung {open_degrees:g} degrees
+# about the hinge from their closed position, in which the tips' inner corners are {corner_y:.3f} cm
+# from the axis, i.e. touching. Why (each measured on this scene, doc/valve-2d.md):
+#  - meshed closed with touching tips, the kernels glue the tips (they share the interpolated
+#    velocity) and the two leaflets bulged downstream as one membrane: the valve did not open;
+#    meshed closed with a gap between the tips, the gap leaked 70-150 ml/s all diastole;
+#  - meshed open, their elastic recoil parts the tips in systole, and the tips can touch when
+#    closed: the first closure sealed (under 1 ml/s);
+#  - 0.1 cm thick leaflets curled in the systolic vortices and closed with their tips hooked,
+#    leaking again; at 0.2 cm (8 times the bending stiffness) they keep their shape.
 #
 # Time step: the explicit coupling is stable for dt below about h / sqrt(c / rho) of the
 # leaflets' elements; at dt = 5e-5 s the leaflets (c = 100 kPa) rang and, on the finer grid,
@@ -134,12 +139,12 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
 # Why a stop: a closed 3D leaflet carries the diastolic load by circumferential tension between
 # its commissures. A 2D section has no such direction: a strip hinged at the wall can only bend,
 # and one soft enough to open under a few mmHg folds back under 80. The leaflets therefore
-# have a one-sided tether (Boundary conditions/Stop): a point moves freely to the aortic side
-# of its closed position (along the closed leaflet's downstream normal n, the way the leaflet
-# opens) and is pushed back along n, with stiffness kappa_s, when pushed to the other side.
-# kappa_s = {stop:g} kPa/cm holds a uniform 80 mmHg with {give_mm:.2f} mm of give (measured: up to 2 mm at
-# the tips, where the jet through the gap pulls) and stays below the explicit coupling's limit
-# 25 rho dx / dt^2.
+# have a one-sided tether (Boundary conditions/Stop) in their closed position: a point moves
+# freely to the aortic side of it (along the closed leaflet's downstream normal n, the way the
+# leaflet opens) and is pushed back along n, with stiffness kappa_s, when pushed to the other
+# side. Its Offset delta(X) = (X - X_closed(X)).n, linear in X for the swung mesh, puts the stop
+# in the closed position. kappa_s = {stop:g} kPa/cm holds a uniform 80 mmHg with {give_mm:.2f} mm of
+# give and stays below the explicit coupling's limit 25 rho dx / dt^2.
 #
 # Flows are per cm of depth. The paper's 0D parameters are scaled by the effective depth
 # D_eff = pi r / 2 = {r:.3f} cm (the channel's section 2 r D_eff is the annulus area pi r^2):
