@@ -56,17 +56,20 @@ int main(int argc, char **argv)
       check_range("|energy - expected| (erg)", std::abs(energy - expected_energy), 0, 1e-9);
     }
 
-  conditions.stop_offset = [](double, double, double) { return 0.004; };
-  {
-    const ElasticForces<2> with_offset(part, materials, fibres, conditions);
+  // The translation a = (0.01, -0.02) against a stop with an offset: total force and energy.
+  const auto check_offset = [&](const std::string &label, const PartBoundaryConditions &with_offset,
+                                const Tensor<1, 2> &expected_force, const double expected_energy) {
+    const ElasticForces<2> offset_forces(part, materials, fibres, with_offset);
     part.set_displacement(rigid_translation<2>(part, Tensor<1, 2>({0.01, -0.02})));
     auto         f      = part.make_vector();
-    const double energy = with_offset.nodal_forces(part.displacement(), part.velocity(), f);
-    out() << "offset 0.004: ";
-    check_range("|force - expected| (dyn)", (total_force<2>(part, f) - Tensor<1, 2>({360, 480})).norm(), 0, 1e-9);
-    out() << "offset 0.004: ";
-    check_range("|energy - expected| (erg)", std::abs(energy - 1.8), 0, 1e-9);
-  }
+    const double energy = offset_forces.nodal_forces(part.displacement(), part.velocity(), f);
+    out() << label << ": ";
+    check_range("|force - expected| (dyn)", (total_force<2>(part, f) - expected_force).norm(), 0, 1e-9);
+    out() << label << ": ";
+    check_range("|energy - expected| (erg)", std::abs(energy - expected_energy), 0, 1e-9);
+  };
+  conditions.stop_offset = [](double, double, double) { return 0.004; };
+  check_offset("offset 0.004", conditions, Tensor<1, 2>({360, 480}), 1.8);
 
   {
     ParameterHandler prm;
@@ -74,14 +77,7 @@ int main(int argc, char **argv)
     prm.parse_input_from_string("subsection Stop\n set Stiffness = 10\n set Direction = 0.6, 0.8\n set Offset = 0.004*x\nend\n");
     PartBoundaryConditions linear;
     linear.parse_parameters(prm, "Structure/Part square/Boundary conditions");
-    const ElasticForces<2> with_linear_offset(part, materials, fibres, linear);
-    part.set_displacement(rigid_translation<2>(part, Tensor<1, 2>({0.01, -0.02})));
-    auto         f      = part.make_vector();
-    const double energy = with_linear_offset.nodal_forces(part.displacement(), part.velocity(), f);
-    out() << "offset 0.004 x: ";
-    check_range("|force - expected| (dyn)", (total_force<2>(part, f) - Tensor<1, 2>({480, 640})).norm(), 0, 1e-9);
-    out() << "offset 0.004 x: ";
-    check_range("|energy - expected| (erg)", std::abs(energy - 0.5e5 * (1e-4 - 4e-5 + 1.6e-5 / 3)), 0, 1e-9);
+    check_offset("offset 0.004 x", linear, Tensor<1, 2>({480, 640}), 0.5e5 * (1e-4 - 4e-5 + 1.6e-5 / 3));
 
     ParameterHandler bad;
     PartBoundaryConditions::declare_parameters(bad, {});
