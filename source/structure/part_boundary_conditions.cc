@@ -1,11 +1,8 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
 #include <valsalva/base/units.h>
+#include <valsalva/fluid/boundary_conditions.h>
 #include <valsalva/structure/part_boundary_conditions.h>
-
-#include <deal.II/base/function_parser.h>
-
-#include <memory>
 
 namespace valsalva::structure
 {
@@ -69,19 +66,11 @@ namespace valsalva::structure
 
   namespace
   {
-    /// The Stop/Offset entry as a function of the reference point: a parsed expression of x, y, z.
+    /// The Stop/Offset entry as a function of the reference point, parsed like every scene
+    /// expression (fluid::make_expression; in 3D variables, z = 0 in 2D, evaluated at t = 0).
     std::function<double(double, double, double)> parse_offset(const std::string &expression, const std::string &entry)
     {
-      auto function = std::make_shared<FunctionParser<3>>(1);
-      try
-        {
-          function->initialize("x, y, z", expression, {{"pi", numbers::PI}});
-          function->value(Point<3>());
-        }
-      catch (...)
-        {
-          AssertThrow(false, ExcInvalidEntry(entry, expression, "give a number or an expression of x, y, z in cm, e.g. 0.01 or 0.02*(x - 0.5)"));
-        }
+      const auto function = fluid::make_expression<3>(entry, expression, 1);
       return [function](double x, double y, double z) { return function->value(Point<3>(x, y, z)); };
     }
   } // namespace

@@ -18,6 +18,8 @@
 #include <valsalva/base/units.h>
 #include <valsalva/structure/elastic_forces.h>
 
+#include <sstream>
+
 #include "../part_helpers.h"
 #include "../tests.h"
 
@@ -39,37 +41,32 @@ int main(int argc, char **argv)
   PartBoundaryConditions conditions;
   conditions.stop_stiffness = 1e5;
   conditions.stop_direction = {{0.6, 0.8, 0}};
-  const ElasticForces<2> forces(part, materials, fibres, conditions);
 
-  for (const auto &[a, expected_force, expected_energy] :
-       std::vector<std::tuple<Tensor<1, 2>, Tensor<1, 2>, double>>{{Tensor<1, 2>({0.01, -0.02}), Tensor<1, 2>({600, 800}), 5},
-                                                                   {Tensor<1, 2>({0.02, 0.01}), Tensor<1, 2>(), 0},
-                                                                   {Tensor<1, 2>({-0.04, 0.03}), Tensor<1, 2>(), 0}})
-    {
-      part.set_displacement(rigid_translation<2>(part, a));
-      auto         f      = part.make_vector();
-      const double energy = forces.nodal_forces(part.displacement(), part.velocity(), f);
-      const Tensor<1, 2> force = total_force<2>(part, f);
-      out() << "a = (" << a[0] << ", " << a[1] << "): ";
-      check_range("|force - expected| (dyn)", (force - expected_force).norm(), 0, 1e-9);
-      out() << "a = (" << a[0] << ", " << a[1] << "): ";
-      check_range("|energy - expected| (erg)", std::abs(energy - expected_energy), 0, 1e-9);
-    }
-
-  // The translation a = (0.01, -0.02) against a stop with an offset: total force and energy.
-  const auto check_offset = [&](const std::string &label, const PartBoundaryConditions &with_offset,
-                                const Tensor<1, 2> &expected_force, const double expected_energy) {
-    const ElasticForces<2> offset_forces(part, materials, fibres, with_offset);
-    part.set_displacement(rigid_translation<2>(part, Tensor<1, 2>({0.01, -0.02})));
+  // A rigid translation a under these conditions: the exact total force and energy.
+  const auto check_translation = [&](const std::string &label, const PartBoundaryConditions &with, const Tensor<1, 2> &a,
+                                     const Tensor<1, 2> &expected_force, const double expected_energy) {
+    const ElasticForces<2> forces(part, materials, fibres, with);
+    part.set_displacement(rigid_translation<2>(part, a));
     auto         f      = part.make_vector();
-    const double energy = offset_forces.nodal_forces(part.displacement(), part.velocity(), f);
+    const double energy = forces.nodal_forces(part.displacement(), part.velocity(), f);
     out() << label << ": ";
     check_range("|force - expected| (dyn)", (total_force<2>(part, f) - expected_force).norm(), 0, 1e-9);
     out() << label << ": ";
     check_range("|energy - expected| (erg)", std::abs(energy - expected_energy), 0, 1e-9);
   };
+  for (const auto &[a, expected_force, expected_energy] :
+       std::vector<std::tuple<Tensor<1, 2>, Tensor<1, 2>, double>>{{Tensor<1, 2>({0.01, -0.02}), Tensor<1, 2>({600, 800}), 5},
+                                                                   {Tensor<1, 2>({0.02, 0.01}), Tensor<1, 2>(), 0},
+                                                                   {Tensor<1, 2>({-0.04, 0.03}), Tensor<1, 2>(), 0}})
+    {
+      std::ostringstream label;
+      label << "a = (" << a[0] << ", " << a[1] << ")";
+      check_translation(label.str(), conditions, a, expected_force, expected_energy);
+    }
+
+  const Tensor<1, 2> against({0.01, -0.02});
   conditions.stop_offset = [](double, double, double) { return 0.004; };
-  check_offset("offset 0.004", conditions, Tensor<1, 2>({360, 480}), 1.8);
+  check_translation("offset 0.004", conditions, against, Tensor<1, 2>({360, 480}), 1.8);
 
   {
     ParameterHandler prm;
@@ -77,24 +74,21 @@ int main(int argc, char **argv)
     prm.parse_input_from_string("subsection Stop\n set Stiffness = 10\n set Direction = 0.6, 0.8\n set Offset = 0.004*x\nend\n");
     PartBoundaryConditions linear;
     linear.parse_parameters(prm, "Structure/Part square/Boundary conditions");
-    check_offset("offset 0.004 x", linear, Tensor<1, 2>({480, 640}), 0.5e5 * (1e-4 - 4e-5 + 1.6e-5 / 3));
-
-    ParameterHandler bad;
-    PartBoundaryConditions::declare_parameters(bad, {});
-    bad.parse_input_from_string("subsection Stop\n set Offset = 0.004*q\nend\n");
-    PartBoundaryConditions rejected;
-    out() << "bad offset named: "
-          << yes_no(fails_naming([&] { rejected.parse_parameters(bad, "Structure/Part leaflet/Boundary conditions"); },
-                                 {"Structure/Part leaflet/Boundary conditions/Stop/Offset", "0.004*q"}))
-          << std::endl;
+    check_translation("offset 0.004 x", linear, against, Tensor<1, 2>({480, 640}), 0.5e5 * (1e-4 - 4e-5 + 1.6e-5 / 3));
   }
 
-  ParameterHandler prm;
-  PartBoundaryConditions::declare_parameters(prm, {});
-  prm.parse_input_from_string("subsection Stop\n set Stiffness = 10\n set Direction = 0, 0\nend\n");
-  PartBoundaryConditions parsed;
-  out() << "zero direction named: "
-        << yes_no(fails_naming([&] { parsed.parse_parameters(prm, "Structure/Part leaflet/Boundary conditions"); },
-                               {"Structure/Part leaflet/Boundary conditions/Stop/Direction", "0, 0"}))
-        << std::endl;
+  // Bad Stop input: the error names the entry and the value.
+  const auto named = [](const std::string &label, const std::string &stop_section, const std::string &entry,
+                        const std::string &value) {
+    ParameterHandler prm;
+    PartBoundaryConditions::declare_parameters(prm, {});
+    prm.parse_input_from_string("subsection Stop\n" + stop_section + "end\n");
+    PartBoundaryConditions parsed;
+    out() << label << " named: "
+          << yes_no(fails_naming([&] { parsed.parse_parameters(prm, "Structure/Part leaflet/Boundary conditions"); },
+                                 {"Structure/Part leaflet/Boundary conditions/Stop/" + entry, value}))
+          << std::endl;
+  };
+  named("bad offset", " set Offset = 0.004*q\n", "Offset", "0.004*q");
+  named("zero direction", " set Stiffness = 10\n set Direction = 0, 0\n", "Direction", "0, 0");
 }
