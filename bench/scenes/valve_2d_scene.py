@@ -61,7 +61,7 @@ def leaflet_map(mirror, tip_y, open_angle=0.0, thickness=LEAFLET_THICKNESS):
                                   f"{hinge_y} + {ty:.6f}*x + {ny:.6f}*(y - {t2})"), offset
 
 
-def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_y, open_angle, thickness):
+def leaflet(name, mirror, cells_along, modulus, viscosity, tether, stop, stop_damping, tip_y, open_angle, thickness):
     root, length, aortic, transformation, stop_offset = leaflet_map(mirror, tip_y, open_angle, thickness)
     return f"""  subsection Part {name}
     set Element = Q2
@@ -76,7 +76,7 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
     subsection Material 0
       set Law             = neo-Hookean
       set Shear modulus c = {modulus:g}
-    end
+{f"      set Viscosity       = {viscosity:g}" + chr(10) if viscosity else ""}    end
     subsection Boundary conditions
       # Anchored at the root; the stop carries the closed valve's load (see the header).
       subsection Tether
@@ -94,7 +94,7 @@ def leaflet(name, mirror, cells_along, modulus, tether, stop, stop_damping, tip_
 
 
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
-                   leaflet_modulus=100, tether=2000, stop=5000, stop_damping=3, tip_y=0.05, open_degrees=25,
+                   leaflet_modulus=100, leaflet_viscosity=0, tether=2000, stop=5000, stop_damping=3, tip_y=0.05, open_degrees=25,
                    thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve"):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
@@ -106,8 +106,8 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
     leaflet_cells = max(4, round(1.4 / spacing))
     _, _, aortic, _, _ = leaflet_map(False, tip_y, thickness=thickness)
     corner_y = tip_y - thickness / 2 * abs(aortic[1])  # the closed tips' inner corners
-    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, open_angle, thickness)
-             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, tether, stop, stop_damping, tip_y, open_angle, thickness))
+    parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, leaflet_viscosity, tether, stop, stop_damping, tip_y, open_angle, thickness)
+             + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, leaflet_viscosity, tether, stop, stop_damping, tip_y, open_angle, thickness))
     give_mm = 80 * 1333.2 / (thickness * stop * 1e4) * 10 if stop else float("inf")
     return f"""# A 2D aortic valve: two leaflets in a channel with sinuses, driven by the idealised LV pressure
 # through the source resistance and loaded by the three-element Windkessel, for several cardiac

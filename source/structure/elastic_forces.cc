@@ -68,6 +68,25 @@ namespace valsalva::structure
       return law.energy(F3, frame) * dx;
     }
 
+    /// The Kelvin-Voigt term at one quadrature point: the viscous Cauchy stress
+    /// sigma = 2 eta sym(l), l = dF/dt F^-1, pulled back to P = J sigma F^-T, into the residual.
+    /// It dissipates P : dF/dt = 2 eta J |sym(l)|^2 >= 0 and stores no energy.
+    template <int dim>
+    void add_viscous_terms(const double eta, const Tensor<2, dim> &F, const std::vector<Tensor<1, dim>> &grad_U,
+                           const FEValues<dim> &fe_values, const unsigned int q,
+                           const std::vector<unsigned int> &component, Vector<double> &r)
+    {
+      Tensor<2, dim> F_dot;
+      for (unsigned int i = 0; i < dim; ++i)
+        F_dot[i] = grad_U[i];
+      const Tensor<2, dim> F_inv = invert(F);
+      const Tensor<2, dim> l     = F_dot * F_inv;
+      const Tensor<2, dim> P     = determinant(F) * (eta * (l + transpose(l))) * transpose(F_inv);
+      const double         dx    = fe_values.JxW(q);
+      for (unsigned int i = 0; i < component.size(); ++i)
+        r(i) += P[component[i]] * fe_values.shape_grad(i, q) * dx;
+    }
+
     /// Whether the tether acts in @p cell: everywhere, or in the elements on its boundary ids.
     template <typename Cell>
     bool is_tethered(const PartBoundaryConditions &conditions, const Cell &cell)
@@ -172,6 +191,7 @@ namespace valsalva::structure
       component[i] = fe.system_to_component_index(i).first;
 
     std::vector<std::vector<Tensor<1, dim>>> grad_d(part_.quadrature().size(), std::vector<Tensor<1, dim>>(dim));
+    std::vector<std::vector<Tensor<1, dim>>> grad_U(part_.quadrature().size(), std::vector<Tensor<1, dim>>(dim));
     std::vector<std::vector<Tensor<1, dim>>> grad_d_reduced(part_.reduced_quadrature().size(), std::vector<Tensor<1, dim>>(dim));
     std::vector<std::vector<Tensor<1, dim>>> grad_d_face(part_.face_quadrature().size(), std::vector<Tensor<1, dim>>(dim));
     std::vector<Vector<double>>              d_values(part_.quadrature().size(), Vector<double>(dim));
@@ -206,6 +226,13 @@ namespace valsalva::structure
                     material.isochoric->uses_fibres() ? frames[cell->active_cell_index()][q] : no_fibres;
                   energy += add_stress_terms<dim>(*material.isochoric, deformation_gradient<dim>(grad_d[q]), frame,
                                                   fe_values, q, component, local_r, K);
+                }
+              if (material.viscosity > 0)
+                {
+                  fe_values.get_function_gradients(U, grad_U);
+                  for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+                    add_viscous_terms<dim>(material.viscosity, deformation_gradient<dim>(grad_d[q]), grad_U[q], fe_values,
+                                           q, component, local_r);
                 }
               if (material.volumetric)
                 {

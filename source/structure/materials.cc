@@ -28,6 +28,10 @@ namespace valsalva::structure
     prm.declare_entry("Volumetric penalty beta", "0", Patterns::Double(),
                       "beta of U(J) = beta (J log J - J + 1), kPa (the paper: 1000 for the leaflets, "
                       "0 for the wall); integrated with the reduced quadrature.");
+    prm.declare_entry("Viscosity", "0", Patterns::Double(),
+                      "eta of a Kelvin-Voigt viscous stress 2 eta sym(grad v) added to the elastic one, "
+                      "poise (the fluid's unit; tissue is viscoelastic). It damps the element-scale "
+                      "ringing of a stiff part loaded by the fluid; 0: purely elastic.");
   }
 
   void MaterialParameters::parse_parameters(ParameterHandler &prm, const std::string &path)
@@ -51,6 +55,7 @@ namespace valsalva::structure
     custom.sigma_degrees = driessen ? get_positive(prm, "Fibre angle deviation", path) : prm.get_double("Fibre angle deviation");
     subtraction = parse_matrix_subtraction(path + "/Matrix subtraction", prm.get("Matrix subtraction"));
     beta        = get_positive(prm, "Volumetric penalty beta", path, true) * units::kPa;
+    viscosity   = get_positive(prm, "Viscosity", path, true);
   }
 
   Material Material::build(const MaterialParameters &p, const std::string &set)
@@ -69,6 +74,9 @@ namespace valsalva::structure
       }
     if (p.beta > 0)
       m.volumetric = std::make_unique<VolumetricPenalty>(p.beta);
+    m.viscosity = p.viscosity;
+    if (p.viscosity > 0)
+      m.description += ", viscosity " + std::to_string(p.viscosity) + " P";
     return m;
   }
 } // namespace valsalva::structure

@@ -1,8 +1,8 @@
 #pragma once
 /**
  * The materials of a part, one per material id: an isochoric law (neo-Hookean or Driessen)
- * and an optional volumetric penalty, read from "Material N" subsections. Moduli in kPa in the
- * prm, CGS inside.
+ * an optional volumetric penalty and an optional Kelvin-Voigt viscosity, read from "Material N"
+ * subsections. Moduli in kPa in the prm, CGS inside.
  */
 #include <valsalva/structure/material_laws.h>
 
@@ -24,6 +24,7 @@ namespace valsalva::structure
     DriessenParameters       custom;
     MatrixSubtraction        subtraction = MatrixSubtraction::stress_free;
     double                   beta        = 0; ///< volumetric penalty (CGS), 0: none
+    double                   viscosity   = 0; ///< Kelvin-Voigt viscosity (poise), 0: none
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
@@ -34,6 +35,9 @@ namespace valsalva::structure
   {
     std::unique_ptr<MaterialLaw>       isochoric;
     std::unique_ptr<VolumetricPenalty> volumetric; ///< null: no volumetric term
+    /// eta of the viscous Cauchy stress 2 eta sym(grad v) (poise; 0: elastic only). It acts
+    /// only where the part moves, so quasi-static solves are unchanged.
+    double                             viscosity = 0;
     std::string                        description;
 
     /// @p set names the Driessen parameter set (ignored by other laws).
