@@ -35,7 +35,7 @@ DESIGNS = [  # tag, what, valve_2d_scene arguments
      dict(tip_y=0.1, thickness=0.15, leaflet_modulus=200)),
     ("open-0.2-gap", "meshed open, 0.2 cm thick, tip corners 0.05 cm from the axis when closed",
      dict(tip_y=0.1)),
-    ("open-0.2", "meshed open, 0.2 cm thick, tips touching when closed (prm/valve_2d.prm)", dict()),
+    ("open-0.2", "meshed open, 0.2 cm thick, tips touching when closed", dict()),
     ("open-0.2-overlap", "the same, tips overlapping by 0.1 cm when closed", dict(tip_y=0.0)),
 ]
 
@@ -48,6 +48,8 @@ def entries(text):
 
 def run(design):
     tag, _, arguments = design
+    # The designs were compared with elastic leaflets, before the viscosity (valve_2d_ringing.py).
+    arguments = {"leaflet_viscosity": 0, "tip_y": 0.05, **arguments}
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), output_interval=400,
                           description=f"valve 2D design: {tag}", **arguments)
     scene, summary = WORK / f"{tag}.prm", WORK / tag / "summary.json"

@@ -94,11 +94,12 @@ def leaflet(name, mirror, cells_along, modulus, viscosity, tether, stop, stop_da
 
 
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
-                   leaflet_modulus=100, leaflet_viscosity=0, tether=2000, stop=5000, stop_damping=3, tip_y=0.05, open_degrees=25,
+                   leaflet_modulus=100, leaflet_viscosity=10, tether=2000, stop=5000, stop_damping=3, tip_y=0.0, open_degrees=25,
                    thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve"):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
-    meshed swung open by this angle about their hinges, and stopped in the closed position."""
+    meshed swung open by this angle about their hinges, and stopped in the closed position;
+    leaflet_viscosity: their Kelvin-Voigt viscosity (poise)."""
     open_angle = math.radians(open_degrees)
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
@@ -106,6 +107,7 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
     leaflet_cells = max(4, round(1.4 / spacing))
     _, _, aortic, _, _ = leaflet_map(False, tip_y, thickness=thickness)
     corner_y = tip_y - thickness / 2 * abs(aortic[1])  # the closed tips' inner corners
+    contact = "touching" if abs(corner_y) < 0.01 else ("overlapping" if corner_y < 0 else "apart")
     parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, leaflet_viscosity, tether, stop, stop_damping, tip_y, open_angle, thickness)
              + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, leaflet_viscosity, tether, stop, stop_damping, tip_y, open_angle, thickness))
     give_mm = 80 * 1333.2 / (thickness * stop * 1e4) * 10 if stop else float("inf")
@@ -119,22 +121,30 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
 # leaves fluid pockets between wall and box that connect the two sides of the valve through
 # the wall's leak, and its tether limits the time step.
 #
-# Leaflets: Q2, {thickness:g} cm thick, neo-Hookean c = {leaflet_modulus:g} kPa, hinged at the annulus and anchored by
+# Leaflets: Q2, {thickness:g} cm thick, neo-Hookean c = {leaflet_modulus:g} kPa with a Kelvin-Voigt viscosity of
+# {leaflet_viscosity:g} P, hinged at the annulus and anchored by
 # a tether in their row of elements by the wall. They are meshed half open, swung {open_degrees:g} degrees
 # about the hinge from their closed position, in which the tips' inner corners are {corner_y:.3f} cm
-# from the axis, i.e. touching. Why (each measured on this scene, doc/valve-2d.md):
+# from the axis ({contact}). Why (each measured on this scene, doc/valve-2d-designs.md):
 #  - meshed closed with touching tips, the kernels glue the tips (they share the interpolated
 #    velocity) and the two leaflets bulged downstream as one membrane: the valve did not open;
 #    meshed closed with a gap between the tips, the gap leaked 70-150 ml/s all diastole;
 #  - meshed open, their elastic recoil parts the tips in systole, and the tips can touch when
 #    closed: the first closure sealed (under 1 ml/s);
 #  - 0.1 cm thick leaflets curled in the systolic vortices and closed with their tips hooked,
-#    leaking again; at 0.2 cm (8 times the bending stiffness) they keep their shape.
+#    leaking again; at 0.2 cm (8 times the bending stiffness) they keep their shape;
+#  - tips overlapping by 0.1 cm when closed (the stop holds them pressed together) leak less
+#    than tips just touching (4-5 against 5-6 ml/s in early diastole, doc/valve-2d-ringing.md).
 #
 # Time step: the explicit coupling is stable for dt below about h / sqrt(c / rho) of the
 # leaflets' elements; at dt = 5e-5 s the leaflets (c = 100 kPa) rang and, on the finer grid,
 # blew up (measured), and softer leaflets (c = 10 kPa) stretched to three times their length
-# in systole. The stop's damping takes out the ringing of the closing impact.
+# in systole. The stop's damping takes out the ringing of the closing impact. At dt = 2.5e-5 s
+# purely elastic leaflets still ring on their stops through diastole (their elastic energy
+# swinging by half its value every 0.5 ms, points at 200-500 cm/s), which pumps 15-17 ml/s
+# back through the closed valve; halving dt takes a third of that out, and a leaflet viscosity
+# of 10 P all of it (doc/valve-2d-ringing.md) at no extra cost. The viscosity is explicit too:
+# keep it below about rho h^2 / (4 dt) for the leaflets' node spacing h.
 #
 # Why a stop: a closed 3D leaflet carries the diastolic load by circumferential tension between
 # its commissures. A 2D section has no such direction: a strip hinged at the wall can only bend,
