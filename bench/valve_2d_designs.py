@@ -46,19 +46,25 @@ def entries(text):
             if line.strip() and not line.lstrip().startswith("#") and "Output directory" not in line and "Description" not in line]
 
 
+def run_scene(work, tag, text):
+    """Runs the scene @p text (whose output folder is work/tag) unless --reuse finds a finished
+    run of the same entries; returns its summary and timeseries rows."""
+    scene, summary = work / f"{tag}.prm", work / tag / "summary.json"
+    reusable = (scene.exists() and entries(scene.read_text()) == entries(text) and summary.exists()
+                and json.loads(summary.read_text())["status"] != "running")
+    if "--reuse" not in sys.argv or not reusable:
+        scene.write_text(text)
+        subprocess.run([str(VALSALVA), str(scene)], cwd=ROOT, stdout=subprocess.DEVNULL)
+    return json.loads(summary.read_text()), list(csv.DictReader(open(work / tag / "timeseries.csv")))
+
+
 def run(design):
     tag, _, arguments = design
     # The designs were compared with elastic leaflets, before the viscosity (valve_2d_ringing.py).
     arguments = {"leaflet_viscosity": 0, "tip_y": 0.05, **arguments}
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), output_interval=400,
                           description=f"valve 2D design: {tag}", **arguments)
-    scene, summary = WORK / f"{tag}.prm", WORK / tag / "summary.json"
-    reusable = (scene.exists() and entries(scene.read_text()) == entries(text) and summary.exists()
-                and json.loads(summary.read_text())["status"] != "running")
-    if "--reuse" not in sys.argv or not reusable:
-        scene.write_text(text)
-        subprocess.run([str(VALSALVA), str(scene)], cwd=ROOT, stdout=subprocess.DEVNULL)
-    return tag, json.loads(summary.read_text()), list(csv.DictReader(open(WORK / tag / "timeseries.csv")))
+    return (tag, *run_scene(WORK, tag, text))
 
 
 def mean_backflow(rows, start, end):

@@ -11,9 +11,6 @@ after the systolic one (0.36-0.46 s), the range of the upper leaflet's elastic e
 fastest point's speed over 2 ms windows of early diastole (the ringing: a closed leaflet at rest
 would show neither), and the wall time. About 8 minutes per run on one core (16 at half the step).
 """
-import csv
-import json
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -21,10 +18,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 sys.path.insert(0, str(ROOT / "bench"))
-from valve_2d_designs import entries, mean_backflow  # noqa: E402
+from valve_2d_designs import mean_backflow, run_scene  # noqa: E402
 from valve_2d_scene import valve_2d_scene  # noqa: E402
 
-VALSALVA = ROOT / "build" / "app" / "valsalva"
 WORK = ROOT / "output" / "bench_valve_2d_ringing"
 END = 0.5
 RUNS = [  # tag, what, valve_2d_scene arguments
@@ -47,13 +43,7 @@ def run(design):
     # Against the elastic leaflets with touching tips that the design study chose.
     arguments = {"output_interval": 400, "leaflet_viscosity": 0, "tip_y": 0.05, **arguments}
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), description=f"valve 2D ringing: {tag}", **arguments)
-    scene, summary = WORK / f"{tag}.prm", WORK / tag / "summary.json"
-    reusable = (scene.exists() and entries(scene.read_text()) == entries(text) and summary.exists()
-                and json.loads(summary.read_text())["status"] != "running")
-    if "--reuse" not in sys.argv or not reusable:
-        scene.write_text(text)
-        subprocess.run([str(VALSALVA), str(scene)], cwd=ROOT, stdout=subprocess.DEVNULL)
-    return tag, json.loads(summary.read_text()), list(csv.DictReader(open(WORK / tag / "timeseries.csv")))
+    return (tag, *run_scene(WORK, tag, text))
 
 
 def window_ranges(rows, key):
