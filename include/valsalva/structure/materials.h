@@ -1,6 +1,6 @@
 #pragma once
 /**
- * The materials of a part, one per material id: an isochoric law (neo-Hookean or Driessen)
+ * The materials of a part, one per material id: an isochoric law (neo-Hookean or Driessen),
  * an optional volumetric penalty and an optional Kelvin-Voigt viscosity, read from "Material N"
  * subsections. Moduli in kPa in the prm, CGS inside.
  */
