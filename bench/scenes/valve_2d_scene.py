@@ -93,13 +93,27 @@ def leaflet(name, mirror, cells_along, modulus, viscosity, tether, stop, stop_da
 """
 
 
+def band(level):
+    """The Coupling entries that refine the fluid cells around the leaflets @p level times."""
+    if not level:
+        return ""
+    return f"""  # The fluid cells within the kernels' reach of the leaflets (plus 2 node spacings) are
+  # refined {level} time(s), and re-refined every 20 steps as the leaflets move.
+  set Band refinement level = {level}
+  set Band interval         = 20
+"""
+
+
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
                    leaflet_modulus=100, leaflet_viscosity=10, tether=2000, stop=5000, stop_damping=3, tip_y=0.0, open_degrees=25,
-                   thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve"):
+                   thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve",
+                   band_level=0, point_density=2):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
     meshed swung open by this angle about their hinges, and stopped in the closed position;
-    leaflet_viscosity: their Kelvin-Voigt viscosity (poise)."""
+    leaflet_viscosity: their Kelvin-Voigt viscosity (poise); band_level: the fluid cells around
+    the leaflets are refined this many times (0: the uniform grid); point_density: Lagrangian
+    points per Eulerian node spacing."""
     open_angle = math.radians(open_degrees)
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
@@ -203,12 +217,12 @@ subsection Structure
 {parts}end
 
 subsection Coupling
-  subsection Part leaflet-upper
-    set Kernel = {kernel}
-  end
+{band(band_level)}  subsection Part leaflet-upper
+    set Kernel        = {kernel}
+{f"    set Point density = {point_density:g}" + chr(10) if point_density != 2 else ""}  end
   subsection Part leaflet-lower
-    set Kernel = {kernel}
-  end
+    set Kernel        = {kernel}
+{f"    set Point density = {point_density:g}" + chr(10) if point_density != 2 else ""}  end
 end
 """
 

@@ -19,6 +19,38 @@ namespace valsalva::coupling
 {
   using namespace dealii;
 
+  namespace
+  {
+    // The values of a product (or sum) of dim 1D factors of n entries at the n^dim points of a
+    // tensor grid, x running fastest as in QGauss; each axis expands the values in place
+    // (from the back, so that the entries still to be read stay untouched). No divisions in
+    // the loops: this is the coupling's innermost work.
+    template <int dim, typename Combine>
+    void tensor_expand(const std::array<std::array<double, 8>, dim> &factors, const unsigned int n, double *values,
+                       const Combine &combine)
+    {
+      for (unsigned int i = 0; i < n; ++i)
+        values[i] = factors[0][i];
+      unsigned int length = n;
+      for (unsigned int d = 1; d < dim; ++d, length *= n)
+        for (unsigned int j = n; j-- > 0;)
+          for (unsigned int i = length; i-- > 0;)
+            values[j * length + i] = combine(values[i], factors[d][j]);
+    }
+
+    template <int dim>
+    void tensor_product(const std::array<std::array<double, 8>, dim> &factors, const unsigned int n, double *values)
+    {
+      tensor_expand<dim>(factors, n, values, [](const double a, const double b) { return a * b; });
+    }
+
+    template <int dim>
+    void tensor_sum(const std::array<std::array<double, 8>, dim> &terms, const unsigned int n, double *values)
+    {
+      tensor_expand<dim>(terms, n, values, [](const double a, const double b) { return a + b; });
+    }
+  } // namespace
+
   void CouplingParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.declare_entry("Kernel", "IB_4", Patterns::Selection(kernel_names()),
@@ -135,33 +167,70 @@ namespace valsalva::coupling
   void ImmersedCoupling<dim>::find_box_cells()
   {
     // A cell is a box when its mapped quadrature points are the tensor product of their
-    // coordinates along the axes (QGauss orders them with x running fastest).
+    // coordinates along the axes (QGauss orders them with x running fastest) and JxW_q the
+    // product of the 1D weights scaled by the cell's extents.
     const QGauss<1>     line(fluid_dofs_.get_fe().base_element(0).degree + 2);
     const unsigned int  n = line.size();
     const QGauss<dim>   quadrature = kernel_quadrature();
-    FEValues<dim>       values(fluid_mapping_, fluid_dofs_.get_fe(), quadrature, update_quadrature_points);
+    FEValues<dim>       values(fluid_mapping_, fluid_dofs_.get_fe(), quadrature,
+                               update_quadrature_points | update_JxW_values);
     for (auto &c : candidates_)
       {
         values.reinit(c.cell);
-        std::array<std::vector<double>, dim> axes;
+        const auto                           extent = c.cell->bounding_box();
+        std::array<std::vector<double>, dim> axes, weights;
         for (unsigned int d = 0, stride = 1; d < dim; ++d, stride *= n)
           for (unsigned int i = 0; i < n; ++i)
-            axes[d].push_back(values.quadrature_point(i * stride)[d]);
+            {
+              axes[d].push_back(values.quadrature_point(i * stride)[d]);
+              weights[d].push_back(line.weight(i) * extent.side_length(d));
+            }
         const double tolerance = 1e-12 * c.cell->diameter();
         bool         box       = true;
         for (unsigned int q = 0; q < quadrature.size() && box; ++q)
-          for (unsigned int d = 0, stride = 1; d < dim && box; ++d, stride *= n)
-            box = std::abs(values.quadrature_point(q)[d] - axes[d][(q / stride) % n]) <= tolerance;
+          {
+            double product = 1;
+            for (unsigned int d = 0, stride = 1; d < dim && box; ++d, stride *= n)
+              {
+                box = std::abs(values.quadrature_point(q)[d] - axes[d][(q / stride) % n]) <= tolerance;
+                product *= weights[d][(q / stride) % n];
+              }
+            box = box && std::abs(product - values.JxW(q)) <= 1e-10 * values.JxW(q);
+          }
         if (box)
-          c.axis_coordinates = axes;
+          {
+            c.axis_coordinates = axes;
+            c.axis_weights     = weights;
+          }
       }
+  }
+
+  template <int dim>
+  bool ImmersedCoupling<dim>::axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors) const
+  {
+    const Point<dim>  &X = all_positions_[l];
+    const unsigned int n = c.axis_coordinates[0].size();
+    Assert(n <= 8, ExcInternalError());
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        bool any = false;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const double s   = (c.axis_coordinates[d][i] - X[d]) / spacing_;
+            factors.s[d][i] = s;
+            factors.f[d][i] = phi(parameters_.kernel, s) / spacing_ * c.axis_weights[d][i];
+            any             = any || factors.f[d][i] != 0;
+          }
+        if (!any)
+          return false;
+      }
+    return true;
   }
 
   template <int dim>
   bool ImmersedCoupling<dim>::kernel_values(const CellCandidates &c, const FEValues<dim> &values, const unsigned int l,
                                             std::vector<double> &K) const
   {
-    const Point<dim> &X = all_positions_[l];
     const unsigned int n_q = values.n_quadrature_points;
     K.resize(n_q);
     if (c.axis_coordinates[0].empty())
@@ -169,33 +238,48 @@ namespace valsalva::coupling
         bool any = false;
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            K[q] = delta<dim>(parameters_.kernel, values.quadrature_point(q) - X, spacing_) * values.JxW(q);
+            K[q] = delta<dim>(parameters_.kernel, values.quadrature_point(q) - all_positions_[l], spacing_) * values.JxW(q);
             any  = any || K[q] != 0;
           }
         return any;
       }
     // A box: dim 1D kernels of n points each instead of n^dim kernel evaluations.
-    const unsigned int                  n = c.axis_coordinates[0].size();
-    std::array<std::array<double, 8>, dim> factors;
-    Assert(n <= 8, ExcInternalError());
-    for (unsigned int d = 0; d < dim; ++d)
+    AxisFactors factors;
+    if (!axis_factors(c, l, factors))
+      return false;
+    tensor_product<dim>(factors.f, c.axis_coordinates[0].size(), K.data());
+    return true;
+  }
+
+  template <int dim>
+  bool ImmersedCoupling<dim>::corrected_weights(const CellCandidates &c, const FEValues<dim> &values,
+                                                const unsigned int l, std::vector<double> &W) const
+  {
+    const unsigned int n_q = values.n_quadrature_points;
+    if (c.axis_coordinates[0].empty())
       {
-        bool any = false;
-        for (unsigned int i = 0; i < n; ++i)
-          {
-            factors[d][i] = phi(parameters_.kernel, (c.axis_coordinates[d][i] - X[d]) / spacing_) / spacing_;
-            any           = any || factors[d][i] != 0;
-          }
-        if (!any)
+        if (!kernel_values(c, values, l, W))
           return false;
+        for (unsigned int q = 0; q < n_q; ++q)
+          if (W[q] != 0)
+            W[q] *= correction(l, values.quadrature_point(q) - all_positions_[l]);
+        return true;
       }
+    // A box: the correction a + b . s is a sum of 1D terms b_d s_d, the kernel a product.
+    AxisFactors factors;
+    if (!axis_factors(c, l, factors))
+      return false;
+    const unsigned int n = c.axis_coordinates[0].size();
+    W.resize(n_q);
+    tensor_product<dim>(factors.f, n, W.data());
+    std::array<std::array<double, 8>, dim> terms; // b_d s_d, with a in the first axis
+    for (unsigned int d = 0; d < dim; ++d)
+      for (unsigned int i = 0; i < n; ++i)
+        terms[d][i] = (d == 0 ? correction_a_[l] : 0.0) + correction_b_[l][d] * factors.s[d][i];
+    std::array<double, 512> linear;
+    tensor_sum<dim>(terms, n, linear.data());
     for (unsigned int q = 0; q < n_q; ++q)
-      {
-        double value = values.JxW(q);
-        for (unsigned int d = 0, stride = 1; d < dim; ++d, stride *= n)
-          value *= factors[d][(q / stride) % n];
-        K[q] = value;
-      }
+      W[q] *= linear[q];
     return true;
   }
 
@@ -277,8 +361,51 @@ namespace valsalva::coupling
     FEValues<dim>       fe_values(fluid_mapping_, fluid_dofs_.get_fe(), quadrature,
                                   update_quadrature_points | update_JxW_values);
     std::vector<double> K;
+    AxisFactors         factors;
     for (const auto &c : candidates_)
       {
+        if (!c.axis_coordinates[0].empty())
+          {
+            // A box: each moment is a product of 1D sums, sum_q K y^a = prod_d sum_i f_di s_di^a_d.
+            for (const unsigned int l : c.points)
+              {
+                if (!axis_factors(c, l, factors))
+                  continue;
+                std::array<std::array<double, 3>, dim> sums{}; // sum_i f s^k, k = 0, 1, 2
+                for (unsigned int d = 0; d < dim; ++d)
+                  for (unsigned int i = 0; i < c.axis_coordinates[d].size(); ++i)
+                    {
+                      const double f = factors.f[d][i], s = factors.s[d][i];
+                      sums[d][0] += f;
+                      sums[d][1] += f * s;
+                      sums[d][2] += f * s * s;
+                    }
+                // The moment with powers k_d along the axes.
+                auto moment = [&](const std::array<unsigned int, dim> &k) {
+                  double product = 1;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    product *= sums[d][k[d]];
+                  return product;
+                };
+                double                       *m = &moments[l * width];
+                std::array<unsigned int, dim> k{};
+                m[0] += moment(k);
+                for (unsigned int i = 0; i < dim; ++i)
+                  {
+                    k.fill(0);
+                    k[i] = 1;
+                    m[1 + i] += moment(k);
+                    for (unsigned int j = 0; j < dim; ++j)
+                      {
+                        k.fill(0);
+                        k[i] += 1;
+                        k[j] += 1;
+                        m[1 + dim + i * dim + j] += moment(k);
+                      }
+                  }
+              }
+            continue;
+          }
         fe_values.reinit(c.cell);
         for (const unsigned int l : c.points)
           {
@@ -387,14 +514,11 @@ namespace valsalva::coupling
             bool touched = false;
             for (const unsigned int l : c.points)
               {
-                if (!kernel_values(c, values, l, K))
+                if (!corrected_weights(c, values, l, K))
                   continue;
                 for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  if (K[q] != 0)
-                    {
-                      g[q] += K[q] * correction(l, values.quadrature_point(q) - all_positions_[l]) * all_F[l];
-                      touched = true;
-                    }
+                  g[q] += K[q] * all_F[l];
+                touched = true;
               }
             if (!touched)
               continue;
@@ -442,7 +566,7 @@ namespace valsalva::coupling
             bool evaluated = false; // the velocity is evaluated only on cells that a kernel reaches
             for (const unsigned int l : c.points)
               {
-                if (!kernel_values(c, values, l, K))
+                if (!corrected_weights(c, values, l, K))
                   continue;
                 if (!evaluated)
                   {
@@ -450,12 +574,8 @@ namespace valsalva::coupling
                     evaluated = true;
                   }
                 for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  if (K[q] != 0)
-                    {
-                      const double weight = K[q] * correction(l, values.quadrature_point(q) - all_positions_[l]);
-                      for (unsigned int d = 0; d < dim; ++d)
-                        sums[l * dim + d] += weight * u[q][d];
-                    }
+                  for (unsigned int d = 0; d < dim; ++d)
+                    sums[l * dim + d] += K[q] * u[q][d];
               }
           }
       }

@@ -1,6 +1,7 @@
 // Properties the discrete coupling operators must have, for every kernel (variational, IB_3,
 // IB_4, IB_6), on a fluid mesh with hanging nodes (Q2/Q1 Taylor-Hood, 1 and 2 ranks) and a
-// deformed Q2 ring:
+// deformed Q2 ring in 2D, a deformed Q1 spherical shell in 3D (where the box cells' kernels,
+// moments and weights are evaluated as products of 1D factors):
 //  1. adjointness: <spread(F), u> = sum_l w_l F_l . interpolate(u)(X_l) for random F and u, to
 //     1e-12 relative (the same weights are used both ways), and at FE level
 //     <spread(F_h), u> = F_h . b with b the projection right-hand side of interpolate(u);
@@ -35,8 +36,16 @@ using valsalva::testing::out;
 
 namespace
 {
-  constexpr int dim = 2;
+  /// The variables of a function expression in @p dim dimensions.
+  std::string variables(const int dim) { return dim == 2 ? "x,y" : "x,y,z"; }
 
+  /// The first @p dim of three component expressions, as a vector expression.
+  std::string components(const int dim, const std::array<std::string, 3> &c)
+  {
+    return dim == 2 ? c[0] + "; " + c[1] : c[0] + "; " + c[1] + "; " + c[2];
+  }
+
+  template <int dim>
   struct Fluid
   {
     parallel::distributed::Triangulation<dim> tria{MPI_COMM_WORLD};
@@ -49,7 +58,7 @@ namespace
     Fluid()
     {
       GridGenerator::hyper_cube(tria, 0, 1);
-      tria.refine_global(4);
+      tria.refine_global(dim == 2 ? 4 : 2);
       for (const auto &cell : tria.active_cell_iterators()) // a finer patch: hanging nodes under the ring
         if (cell->is_locally_owned() && cell->center()[0] < 0.5)
           cell->set_refine_flag();
@@ -72,7 +81,7 @@ namespace
     TrilinosWrappers::MPI::BlockVector velocity(const std::string &expression) const
     {
       FunctionParser<dim> f(dim + 1);
-      f.initialize("x,y", expression + "; 0", {});
+      f.initialize(variables(dim), expression + "; 0", {});
       TrilinosWrappers::MPI::BlockVector owned_vector(owned, MPI_COMM_WORLD), ghosted(owned, relevant, MPI_COMM_WORLD);
       VectorTools::interpolate(mapping, dofs, f, owned_vector);
       hanging.distribute(owned_vector);
@@ -81,10 +90,11 @@ namespace
     }
   };
 
+  template <int dim>
   TrilinosWrappers::MPI::Vector part_field(const structure::Part<dim> &part, const std::string &expression)
   {
     FunctionParser<dim> f(dim);
-    f.initialize("x,y", expression, {});
+    f.initialize(variables(dim), expression, {});
     auto owned = part.make_vector();
     VectorTools::interpolate(part.mapping(), part.dof_handler(), f, owned);
     TrilinosWrappers::MPI::Vector ghosted(part.locally_owned_dofs(), part.locally_relevant_dofs(), part.comm());
@@ -93,7 +103,8 @@ namespace
   }
 
   /// The velocity block without ghosts (for dot products with owned vectors).
-  TrilinosWrappers::MPI::Vector owned_velocity(const Fluid &fluid, const TrilinosWrappers::MPI::BlockVector &u)
+  template <int dim>
+  TrilinosWrappers::MPI::Vector owned_velocity(const Fluid<dim> &fluid, const TrilinosWrappers::MPI::BlockVector &u)
   {
     TrilinosWrappers::MPI::Vector v(fluid.owned[0], MPI_COMM_WORLD);
     v = u.block(0);
@@ -104,12 +115,15 @@ namespace
 
   std::string yes(const bool b) { return b ? "yes" : "no"; }
 
-  void check_kernel(const Fluid &fluid, structure::Part<dim> &part, const Kernel kernel)
+  template <int dim>
+  void check_kernel(const Fluid<dim> &fluid, structure::Part<dim> &part, const Kernel kernel)
   {
     CouplingParameters parameters;
-    parameters.kernel = kernel;
+    parameters.kernel        = kernel;
+    parameters.point_density = dim == 2 ? 2 : 1; // fewer points in 3D: the properties do not depend on it
     ImmersedCoupling<dim> coupling(parameters, part, fluid.dofs, fluid.mapping, fluid.hanging);
-    const auto d = part_field(part, "0.05*sin(6*y); 0.04*cos(5*x)");
+    const std::string moved_z = "0.03*sin(4*z)";
+    const auto d = part_field(part, components(dim, {"0.05*sin(6*y)", "0.04*cos(5*x)", moved_z}));
     coupling.move_points(d);
     const unsigned int n = coupling.points().n_points();
 
@@ -120,7 +134,7 @@ namespace
     for (auto &f : F)
       for (unsigned int c = 0; c < dim; ++c)
         f[c] = uniform(random);
-    const auto u = fluid.velocity("sin(7*x+1)*cos(3*y) + x*y; exp(x)*sin(5*y) - y*y");
+    const auto u = fluid.velocity(components(dim, {"sin(7*x+1)*cos(3*y) + x*y", "exp(x)*sin(5*y) - y*y", "cos(2*z)*x"}));
 
     TrilinosWrappers::MPI::Vector rhs(fluid.owned[0], MPI_COMM_WORLD);
     coupling.spread_point_values(F, rhs);
@@ -139,7 +153,7 @@ namespace
     scale      = sum_over_ranks(scale);
 
     // FE level: F_h a smooth field of the part.
-    const auto                    F_h = part_field(part, "cos(3*x)*y; x - 2*y*y");
+    const auto                    F_h = part_field(part, components(dim, {"cos(3*x)*y", "x - 2*y*y", "z*x"}));
     TrilinosWrappers::MPI::Vector rhs_h(fluid.owned[0], MPI_COMM_WORLD), b(part.locally_owned_dofs(), MPI_COMM_WORLD);
     coupling.spread(F_h, rhs_h);
     coupling.interpolate(u, b);
@@ -151,7 +165,7 @@ namespace
     double force_defect = 0, force_scale = 0;
     for (unsigned int c = 0; c < dim; ++c)
       {
-        const auto   e     = fluid.velocity(c == 0 ? "1; 0" : "0; 1");
+        const auto   e     = fluid.velocity(components(dim, {c == 0 ? "1" : "0", c == 1 ? "1" : "0", c == 2 ? "1" : "0"}));
         const double total = sum_over_ranks(total_lagrangian[c]);
         force_defect       = std::max(force_defect, std::abs(rhs * owned_velocity(fluid, e) - total));
         force_scale        = std::max(force_scale, std::abs(total));
@@ -165,13 +179,23 @@ namespace
         error = std::max(error, (values[l] - exact(coupling.points().positions()[l])).norm());
       return Utilities::MPI::max(error, MPI_COMM_WORLD);
     };
-    const double constant_error =
-      reproduction_error("0.3; -1.2", [](const Point<dim> &) { return Tensor<1, dim>({0.3, -1.2}); });
-    const double linear_error = reproduction_error("1 + 2*x - y; 3*y + 0.5*x", [](const Point<dim> &p) {
-      return Tensor<1, dim>({1 + 2 * p[0] - p[1], 3 * p[1] + 0.5 * p[0]});
+    const double constant_error = reproduction_error(components(dim, {"0.3", "-1.2", "0.7"}), [](const Point<dim> &) {
+      const std::array<double, 3> c{{0.3, -1.2, 0.7}};
+      Tensor<1, dim>              v;
+      for (unsigned int i = 0; i < dim; ++i)
+        v[i] = c[i];
+      return v;
     });
+    const double linear_error =
+      reproduction_error(components(dim, {"1 + 2*x - y", "3*y + 0.5*x", "z - x + 0.2"}), [](const Point<dim> &p) {
+        const std::array<double, 3> c{{1 + 2 * p[0] - p[1], 3 * p[1] + 0.5 * p[0], dim == 3 ? p[dim - 1] - p[0] + 0.2 : 0}};
+        Tensor<1, dim>              v;
+        for (unsigned int i = 0; i < dim; ++i)
+          v[i] = c[i];
+        return v;
+      });
 
-    out() << kernel_name(kernel) << " (" << coupling.n_global_points() << " points, h = " << coupling.spacing() << "):\n"
+    out() << dim << "D " << kernel_name(kernel) << " (" << coupling.n_global_points() << " points, h = " << coupling.spacing() << "):\n"
           << "  adjoint at the points, relative defect < 1e-12: " << yes(std::abs(eulerian - lagrangian) < 1e-12 * scale) << "\n"
           << "  adjoint at FE level, relative defect < 1e-12: "
           << yes(std::abs(fe_eulerian - fe_lagrangian) < 1e-12 * std::abs(fe_lagrangian)) << "\n"
@@ -184,9 +208,10 @@ namespace
 
     // The search is kept for small moves and redone after a move beyond the margin.
     const unsigned int searches = coupling.n_searches();
-    coupling.move_points(part_field(part, "0.05*sin(6*y) + 0.1*" + std::to_string(coupling.spacing()) + "; 0.04*cos(5*x)"));
+    const std::string h = std::to_string(coupling.spacing());
+    coupling.move_points(part_field(part, components(dim, {"0.05*sin(6*y) + 0.1*" + h, "0.04*cos(5*x)", moved_z})));
     const bool kept = coupling.n_searches() == searches;
-    coupling.move_points(part_field(part, "0.05*sin(6*y) + " + std::to_string(coupling.spacing()) + "; 0.04*cos(5*x)"));
+    coupling.move_points(part_field(part, components(dim, {"0.05*sin(6*y) + " + h, "0.04*cos(5*x)", moved_z})));
     out() << "  search kept after a move of 0.1 h: " << yes(kept)
           << ", redone after a move of 1 h: " << yes(coupling.n_searches() == searches + 1) << "\n";
   }
@@ -195,11 +220,21 @@ namespace
 int main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  Fluid                            fluid;
+  constexpr int                    dim = 2;
+  Fluid<dim>                       fluid;
   structure::Part<dim> ring("ring", structure::PartDiscretisation::generated("Q2", "hyper_shell", "0.5, 0.5 : 0.2 : 0.3 : 8 : true", 1),
                             MPI_COMM_WORLD);
   for (const auto kernel : {Kernel::variational, Kernel::ib3, Kernel::ib4, Kernel::ib6})
     check_kernel(fluid, ring, kernel);
+  {
+    // 3D: a Q1 spherical shell (6 cells) in the unit cube; every fluid cell is a box.
+    Fluid<3>           fluid_3d;
+    structure::Part<3> shell("shell",
+                             structure::PartDiscretisation::generated("Q1", "hyper_shell", "0.5, 0.5, 0.5 : 0.15 : 0.25 : 6 : true", 0),
+                             MPI_COMM_WORLD);
+    for (const auto kernel : {Kernel::ib4, Kernel::ib6})
+      check_kernel(fluid_3d, shell, kernel);
+  }
 
   // The adaptive rule on a Q1 square of side a = 0.1, stretched by 3 along x.
   structure::Part<dim> square("square", structure::PartDiscretisation::generated("Q1", "hyper_cube", "0.4 : 0.5 : false"),

@@ -100,8 +100,17 @@ namespace valsalva::coupling
       std::vector<unsigned int>       held;
       std::vector<dealii::Point<dim>> held_unit_points;
       /// Kernels: for a cell that is an axis-aligned box, the coordinates of its quadrature
-      /// points along each axis (empty otherwise): the kernel then factors into dim 1D products.
+      /// points along each axis and their 1D weights (JxW_q is their product); empty otherwise.
+      /// The kernel, its moments and the weights then factor into dim 1D products.
       std::array<std::vector<double>, dim> axis_coordinates;
+      std::array<std::vector<double>, dim> axis_weights;
+    };
+
+    /// A point's kernel on a box cell, axis by axis: f[d][i] = phi(s) / h times the 1D weight
+    /// and s[d][i] = (x_i - X_d) / h at the cell's i-th quadrature coordinate along axis d.
+    struct AxisFactors
+    {
+      std::array<std::array<double, 8>, dim> f, s;
     };
 
     void search();
@@ -109,10 +118,16 @@ namespace valsalva::coupling
     void compute_weights();
     /// Finds the axis coordinates of the box cells among the candidates.
     void find_box_cells();
+    /// The axis factors of point @p l on the box cell @p c; false if the kernel misses the cell.
+    bool axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors) const;
     /// delta(x_q - X_l) JxW_q at the quadrature points of candidate @p c (@p values reinit on its
     /// cell) into @p K; false if all are zero (the point's kernel does not reach the cell).
     bool kernel_values(const CellCandidates &c, const dealii::FEValues<dim> &values, const unsigned int l,
                        std::vector<double> &K) const;
+    /// The same times the moment correction: the weights K_lq (a_l + b_l . y_q / h) that both
+    /// spreading and interpolation use.
+    bool corrected_weights(const CellCandidates &c, const dealii::FEValues<dim> &values, const unsigned int l,
+                           std::vector<double> &W) const;
     /// The moment correction a_l + b_l . y / h of point @p l at offset @p y.
     double correction(const unsigned int l, const dealii::Tensor<1, dim> &y) const
     {

@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""What it takes for the closed 2D valve to seal: prm/valve_2d.prm's scene (viscous leaflets,
+tips overlapping by 0.1 cm) for the first 0.5 s with one resolution or contact knob changed at
+a time, tabulated in doc/valve-2d-sealing.md.
+
+    bench/valve_2d_sealing.py [--reuse] [--jobs N]   (from the repository root, after scripts/setup)
+
+Per run: the forward volume, the volume that flows back from the end of systole to 0.36 s (the
+valve closing), the mean backflow through the closed valve over 0.36-0.5 s (early diastole),
+the peak |u| and the wall time. A beat's regurgitant volume is about the closing volume plus
+0.45 s of the diastolic backflow. Volumes and flows are 2D values times D_eff (ml, ml/s).
+About 9 minutes per run on one core, 18 at half the step, 45 with the refined band.
+"""
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench" / "scenes"))
+sys.path.insert(0, str(ROOT / "bench"))
+from valve_2d_designs import mean_backflow, run_scene  # noqa: E402
+from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
+
+WORK = ROOT / "output" / "bench_valve_2d_sealing"
+END = 0.5
+CLOSING = (0.25, 0.36)  # from before the end of forward flow to the closed valve
+RUNS = [  # tag, what, valve_2d_scene arguments
+    ("scene", "prm/valve_2d.prm: cells of 0.2 cm, IB_4, 2 points per spacing, dt 2.5e-5 s", dict()),
+    ("IB_3", "the narrower IB_3 kernel", dict(kernel="IB_3")),
+    ("points-3", "3 Lagrangian points per Eulerian spacing", dict(point_density=3)),
+    ("overlap-0.2", "tips overlapping by 0.2 cm when closed", dict(tip_y=-0.05)),
+    ("dt-half", "dt 1.25e-5 s", dict(time_step=1.25e-5, output_interval=800)),
+    # At dt 2.5e-5 s the refined band rang (leaflet points at 300 cm/s through the first
+    # closure, measured): the finer kernel couples less fluid mass to each point.
+    ("band-1", "the fluid cells around the leaflets refined once (0.1 cm), dt 1.25e-5 s",
+     dict(band_level=1, time_step=1.25e-5, output_interval=800)),
+]
+
+
+def run(design):
+    tag, _, arguments = design
+    arguments = {"output_interval": 400, **arguments}
+    text = valve_2d_scene(end_time=END, output=str(WORK / tag), description=f"valve 2D sealing: {tag}", **arguments)
+    return (tag, *run_scene(WORK, tag, text))
+
+
+def volume(rows, start, end, sign):
+    """Integral of max(0, sign Q_out) over [start, end) times D_eff (ml)."""
+    return sum(max(0.0, sign * float(r["Q_out"])) * float(r["dt"]) for r in rows
+               if start <= float(r["time"]) < end) * EFFECTIVE_DEPTH
+
+
+def main():
+    WORK.mkdir(parents=True, exist_ok=True)
+    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 1
+    with ThreadPoolExecutor(jobs) as pool:
+        results = list(pool.map(run, RUNS))
+    what = {tag: text for tag, text, _ in RUNS}
+    lines = ["# The 2D valve: what it takes to seal", "",
+             f"`bench/valve_2d_sealing.py`: `prm/valve_2d.prm`'s scene with one knob changed, t = 0 to {END} s, one core "
+             f"per run. Closing volume: the backflow (ml) over {CLOSING[0]}-{CLOSING[1]} s, while the valve closes; "
+             "diastolic backflow: the mean of -Q through the closed valve (ml/s) over 0.36-0.5 s. A beat's regurgitant "
+             "volume is about the closing volume plus 0.45 s of the diastolic backflow (the goal: under 1 ml). "
+             "2D values times D_eff. Wall times are rough: runs shared the two cores.", "",
+             "| run | status | forward volume (ml) | closing volume (ml) | diastolic backflow (ml/s) | "
+             "regurgitant estimate (ml) | peak fluid speed (cm/s) | cells at the end | wall time (s) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for tag, summary, rows in results:
+        status = summary["status"]
+        if status != "completed":
+            status += f" at t = {float(rows[-1]['time']):.3f} s"
+        closing = volume(rows, *CLOSING, -1)
+        diastolic = mean_backflow(rows, 0.36, END)
+        estimate = "-" if diastolic is None else f"{closing + 0.45 * diastolic:.2f}"
+        cells = summary.get("cells", summary.get("fluid_cells", "-"))
+        lines.append(f"| {what[tag]} | {status} | {volume(rows, 0, END, 1):.1f} | {closing:.2f} | "
+                     + ("-" if diastolic is None else f"{diastolic:.2f}")
+                     + f" | {estimate} | {max(float(r['max_velocity']) for r in rows):.0f} | {cells} | "
+                     f"{summary.get('wall_time', 0):.0f} |")
+    (ROOT / "doc" / "valve-2d-sealing.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
