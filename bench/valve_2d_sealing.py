@@ -30,6 +30,8 @@ RUNS = [  # tag, what, valve_2d_scene arguments
     ("points-3", "3 Lagrangian points per Eulerian spacing", dict(point_density=3)),
     ("overlap-0.2", "tips overlapping by 0.2 cm when closed", dict(tip_y=-0.05)),
     ("dt-half", "dt 1.25e-5 s", dict(time_step=1.25e-5, output_interval=800)),
+    ("grad-div-10", "grad-div stabilization 10 (not 1)", dict(grad_div=10)),
+    ("grad-div-100", "grad-div stabilization 100", dict(grad_div=100)),
     # At dt 2.5e-5 s the refined band rang (leaflet points at 300 cm/s through the first
     # closure, measured): the finer kernel couples less fluid mass to each point.
     ("band-1", "the fluid cells around the leaflets refined once (0.1 cm), dt 1.25e-5 s",

@@ -107,13 +107,13 @@ def band(level):
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
                    leaflet_modulus=100, leaflet_viscosity=10, tether=2000, stop=5000, stop_damping=3, tip_y=0.0, open_degrees=25,
                    thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve",
-                   band_level=0, point_density=2):
+                   band_level=0, point_density=2, grad_div=1):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
     meshed swung open by this angle about their hinges, and stopped in the closed position;
     leaflet_viscosity: their Kelvin-Voigt viscosity (poise); band_level: the fluid cells around
     the leaflets are refined this many times (0: the uniform grid); point_density: Lagrangian
-    points per Eulerian node spacing."""
+    points per Eulerian node spacing; grad_div: the fluid's grad-div stabilization."""
     open_angle = math.radians(open_degrees)
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
@@ -197,7 +197,7 @@ subsection Checkpoints
 end
 
 subsection Fluid
-{BLOOD}  subsection Mesh
+{BLOOD.replace("Grad-div stabilization = 1", f"Grad-div stabilization = {grad_div:g}")}  subsection Mesh
     # Cells of {spacing:g} cm in the straight channel (Q2 nodes {spacing / 2:g} cm apart), stretched
     # across the sinuses. colorize: 0 the inlet, 1 the outlet, 2 and 3 the walls.
     set Generator           = subdivided_hyper_rectangle
@@ -231,8 +231,8 @@ if __name__ == "__main__":
     with open("prm/valve_2d.prm", "w") as f:
         f.write(valve_2d_scene())
     # The default scene of scripts/run-demo: the valve from end-diastole through its opening to
-    # peak systole (6 minutes on 2 cores).
+    # peak flow (0.15 s: about 3 minutes, so that a fresh set-up plus the demo stay under 15).
     with open("prm/valve_2d_demo.prm", "w") as f:
-        f.write(valve_2d_scene(end_time=0.3, output="output/valve_2d_demo", output_interval=400,
-                               description="Demo: the 2D aortic valve opening, end-diastole to peak systole"))
+        f.write(valve_2d_scene(end_time=0.15, output="output/valve_2d_demo", output_interval=400,
+                               description="Demo: the 2D aortic valve opening, end-diastole to peak flow"))
     print("wrote prm/valve_2d.prm and prm/valve_2d_demo.prm", file=sys.stderr)
