@@ -47,6 +47,36 @@ def per_cycle_maxima(columns):
     return maxima
 
 
+def closing_volumes():
+    """Per cycle, the closing volume (ml): the backflow from the end of systolic forward flow
+    (Q_out turning negative) to the valve's closure, taken as the first time after that the
+    backflow has fallen below a fifth of its peak (ISO 5840 splits the regurgitant volume so,
+    into closing and leakage volume). 2D values times D_eff."""
+    rows = list(csv.DictReader(open(OUTPUT / "timeseries.csv")))
+    volumes = {}
+    for k in {int(float(r["time"]) / CYCLE - 1e-9) for r in rows}:
+        cycle = [r for r in rows if k * CYCLE <= float(r["time"]) < (k + 1) * CYCLE]
+        q = [float(r["Q_out"]) for r in cycle]
+        if not q or max(q) <= 0:
+            continue
+        # The end of forward flow: the first change from forward to backward after peak flow.
+        top = q.index(max(q))
+        reversal = next((i for i in range(top + 1, len(q)) if q[i - 1] > 0 >= q[i]), None)
+        if reversal is None:
+            continue
+        peak, closure = 0.0, None
+        for i in range(reversal, len(q)):
+            peak = max(peak, -q[i])
+            if -q[i] < 0.2 * peak and i > reversal:
+                closure = i
+                break
+        if closure is None:
+            continue
+        volume = sum(max(0.0, -q[i]) * float(cycle[i]["dt"]) for i in range(reversal, closure))
+        volumes[k] = (volume * EFFECTIVE_DEPTH, float(cycle[reversal]["time"]), float(cycle[closure]["time"]))
+    return volumes
+
+
 def main():
     ranks = int(sys.argv[sys.argv.index("--ranks") + 1]) if "--ranks" in sys.argv else 1
     summary_file = OUTPUT / "summary.json"
@@ -56,6 +86,7 @@ def main():
     subprocess.run([str(ROOT / "scripts" / "plot-hemodynamics"), str(OUTPUT), str(ROOT / "doc" / "valve-2d.png"),
                     "--flow-scale", f"{EFFECTIVE_DEPTH:.4f}"], check=True)
     outlet = summary["circulation"]["boundary_1"]["cycles"]
+    closing = closing_volumes()
     maxima = per_cycle_maxima(["max_velocity", "leaflet-upper_max_displacement", "leaflet-lower_max_displacement"])
     wall = summary["wall_time"]
     r = EFFECTIVE_DEPTH
@@ -68,16 +99,23 @@ def main():
         f"{summary['cells']} fluid cells, {summary['dofs']} DoFs.",
         "",
         f"Volumes and flows: the 2D values (per cm of depth) times D_eff = {r:.3f} cm (the scene's header); "
-        "stroke volume = forward volume through the outlet, regurgitant = backward.",
+        "stroke volume = forward volume through the outlet, regurgitant = backward, split as ISO 5840 does into "
+        "the closing volume (from the end of forward flow to the valve's closure, when the backflow has fallen "
+        "below a fifth of its peak) and the leakage volume through the closed valve (the rest of the cycle's "
+        "backflow; in cycle 1 it includes the start from rest, when the leaflets, meshed half open, are shut "
+        "by the diastolic load).",
         "",
-        "| cycle | complete | stroke volume (ml) | regurgitant (ml) | net (ml) | cardiac output (l/min) | "
-        "peak flow (ml/s) | aortic pressure (mmHg) | peak velocity (cm/s) | max leaflet displacement (cm) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| cycle | complete | stroke volume (ml) | regurgitant (ml) | closing (ml) | leakage (ml) | net (ml) | "
+        "cardiac output (l/min) | peak flow (ml/s) | aortic pressure (mmHg) | peak velocity (cm/s) | "
+        "max leaflet displacement (cm) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for c in outlet:
         m = maxima.get(c["cycle"], {})
         lines.append(
             f"| {c['cycle'] + 1} | {c['complete']} | {r * c['stroke_volume_ml']:.1f} | {r * c['regurgitant_volume_ml']:.2f} | "
+            + (f"{closing[c['cycle']][0]:.2f} | {r * c['regurgitant_volume_ml'] - closing[c['cycle']][0]:.2f} | "
+               if c["cycle"] in closing else "- | - | ") +
             f"{r * c['net_volume_ml']:.1f} | {r * c['cardiac_output_l_per_min']:.2f} | {r * c['peak_flow_ml_per_s']:.0f} | "
             f"{c['diastolic_pressure_mmHg']:.0f}-{c['systolic_pressure_mmHg']:.0f} | {m.get('max_velocity', 0):.0f} | "
             f"{max(m.get('leaflet-upper_max_displacement', 0), m.get('leaflet-lower_max_displacement', 0)):.2f} |")

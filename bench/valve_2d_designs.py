@@ -60,8 +60,9 @@ def run_scene(work, tag, text):
 
 def run(design):
     tag, _, arguments = design
-    # The designs were compared with elastic leaflets, before the viscosity (valve_2d_ringing.py).
-    arguments = {"leaflet_viscosity": 0, "tip_y": 0.05, **arguments}
+    # The designs were compared with elastic leaflets, before the viscosity (valve_2d_ringing.py)
+    # and the grad-div 100 of the scene (valve_2d_sealing.py).
+    arguments = {"leaflet_viscosity": 0, "tip_y": 0.05, "grad_div": 1, **arguments}
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), output_interval=400,
                           description=f"valve 2D design: {tag}", **arguments)
     return (tag, *run_scene(WORK, tag, text))

@@ -40,8 +40,8 @@ WINDOWS = [0.38, 0.42, 0.46]  # starts of the 2 ms windows of early diastole
 
 def run(design):
     tag, _, arguments = design
-    # Against the elastic leaflets with touching tips that the design study chose.
-    arguments = {"output_interval": 400, "leaflet_viscosity": 0, "tip_y": 0.05, **arguments}
+    # Against the elastic leaflets with touching tips that the design study chose (grad-div 1).
+    arguments = {"output_interval": 400, "leaflet_viscosity": 0, "tip_y": 0.05, "grad_div": 1, **arguments}
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), description=f"valve 2D ringing: {tag}", **arguments)
     return (tag, *run_scene(WORK, tag, text))
 

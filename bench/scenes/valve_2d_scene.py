@@ -107,7 +107,7 @@ def band(level):
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
                    leaflet_modulus=100, leaflet_viscosity=10, tether=2000, stop=5000, stop_damping=3, tip_y=0.0, open_degrees=25,
                    thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve",
-                   band_level=0, point_density=2, grad_div=1):
+                   band_level=0, point_density=2, grad_div=10):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
     meshed swung open by this angle about their hinges, and stopped in the closed position;
@@ -149,6 +149,12 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
 #    leaking again; at 0.2 cm (8 times the bending stiffness) they keep their shape;
 #  - tips overlapping by 0.1 cm when closed (the stop holds them pressed together) leak less
 #    than tips just touching (4-5 against 5-6 ml/s in early diastole, doc/valve-2d-ringing.md).
+#
+# Grad-div stabilization {grad_div:g} (not the 1 of the 3D scenes): the closed valve's leak in diastole is
+# the Taylor-Hood velocity's discrete divergence at the pressure jump across the leaflets, which
+# the grad-div term penalises: 5.2 ml/s at 1, 1.5 at 10, 0.6 at 100 (doc/valve-2d-sealing.md;
+# at 100 the forward volume falls by 3 %). More Lagrangian points, other kernels, half the time
+# step or tips pressed harder together did not reduce it.
 #
 # Time step: the explicit coupling is stable for dt below about h / sqrt(c / rho) of the
 # leaflets' elements; at dt = 5e-5 s the leaflets (c = 100 kPa) rang and, on the finer grid,
