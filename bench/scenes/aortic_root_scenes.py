@@ -142,8 +142,8 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 demo_header = '''# prm/aortic_root.prm on the coarsest grid, 3 steps from t = 0.05 s (the LV pressure nears the
 # aortic pressure): the whole pipeline (CT -> model -> coupled run -> ParaView files) in one
 # scene, and the short measured run behind the cost estimate of prm/aortic_root.prm
-# (doc/performance.md). Not yet the scripts/run-demo default: a step costs 1-2 minutes on
-# 2 cores (the coupling of 2e5 Lagrangian points dominates), and the Q2 node spacing of 3.4 mm
+# (doc/performance.md). Not yet the scripts/run-demo default: a step costs 40 s on one rank
+# (the coupling of 2e5 Lagrangian points dominates), and the Q2 node spacing of 3.4 mm
 # gives the leaflets' IB_6 kernel a width of 2 cm, so this is no converged physics. With one
 # coupling point per element (Coupling/.../Minimum points = 1) and dt 5e-4 s a leaflet element
 # inverts in the second step (measured; the cause is not diagnosed yet).
