@@ -147,7 +147,7 @@ namespace valsalva::coupling
           if (!found.empty())
             {
               std::sort(found.begin(), found.end());
-              candidates_.push_back({cell, std::move(found), {}, {}, {}, {}});
+              candidates_.push_back({cell, std::move(found), {}, {}, {}, {}, {}});
             }
         }
     if (parameters_.kernel != Kernel::variational)
@@ -228,27 +228,17 @@ namespace valsalva::coupling
   }
 
   template <int dim>
-  bool ImmersedCoupling<dim>::kernel_values(const CellCandidates &c, const FEValues<dim> &values, const unsigned int l,
-                                            std::vector<double> &K) const
+  bool ImmersedCoupling<dim>::kernel_values(const FEValues<dim> &values, const unsigned int l, std::vector<double> &K) const
   {
     const unsigned int n_q = values.n_quadrature_points;
     K.resize(n_q);
-    if (c.axis_coordinates[0].empty())
+    bool any = false;
+    for (unsigned int q = 0; q < n_q; ++q)
       {
-        bool any = false;
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            K[q] = delta<dim>(parameters_.kernel, values.quadrature_point(q) - all_positions_[l], spacing_) * values.JxW(q);
-            any  = any || K[q] != 0;
-          }
-        return any;
+        K[q] = delta<dim>(parameters_.kernel, values.quadrature_point(q) - all_positions_[l], spacing_) * values.JxW(q);
+        any  = any || K[q] != 0;
       }
-    // A box: dim 1D kernels of n points each instead of n^dim kernel evaluations.
-    AxisFactors factors;
-    if (!axis_factors(c, l, factors))
-      return false;
-    tensor_product<dim>(factors.f, c.axis_coordinates[0].size(), K.data());
-    return true;
+    return any;
   }
 
   template <int dim>
@@ -258,7 +248,7 @@ namespace valsalva::coupling
     const unsigned int n_q = values.n_quadrature_points;
     if (c.axis_coordinates[0].empty())
       {
-        if (!kernel_values(c, values, l, W))
+        if (!kernel_values(values, l, W))
           return false;
         for (unsigned int q = 0; q < n_q; ++q)
           if (W[q] != 0)
@@ -409,7 +399,7 @@ namespace valsalva::coupling
         fe_values.reinit(c.cell);
         for (const unsigned int l : c.points)
           {
-            if (!kernel_values(c, fe_values, l, K))
+            if (!kernel_values(fe_values, l, K))
               continue;
             for (unsigned int q = 0; q < quadrature.size(); ++q)
             {

@@ -120,10 +120,10 @@ namespace valsalva::coupling
     void find_box_cells();
     /// The axis factors of point @p l on the box cell @p c; false if the kernel misses the cell.
     bool axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors) const;
-    /// delta(x_q - X_l) JxW_q at the quadrature points of candidate @p c (@p values reinit on its
-    /// cell) into @p K; false if all are zero (the point's kernel does not reach the cell).
-    bool kernel_values(const CellCandidates &c, const dealii::FEValues<dim> &values, const unsigned int l,
-                       std::vector<double> &K) const;
+    /// delta(x_q - X_l) JxW_q at the quadrature points of a candidate cell that is not a box
+    /// (@p values reinit on it) into @p K; false if all are zero (the point's kernel does not
+    /// reach the cell). Box cells take the axis factors instead.
+    bool kernel_values(const dealii::FEValues<dim> &values, const unsigned int l, std::vector<double> &K) const;
     /// The same times the moment correction: the weights K_lq (a_l + b_l . y_q / h) that both
     /// spreading and interpolation use.
     bool corrected_weights(const CellCandidates &c, const dealii::FEValues<dim> &values, const unsigned int l,
