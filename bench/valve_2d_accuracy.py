@@ -75,7 +75,7 @@ def main():
     quantities = [("forward", "forward volume (ml)"), ("backward", "leak volume (ml)"), ("peak_flow", "peak flow (ml/s)"),
                   ("displacement", "peak leaflet displacement (cm)"), ("energy", "peak leaflet energy (erg/cm)")]
     lines = ["# Accuracy against cost: the 2D aortic valve", "",
-             f"`bench/valve_2d_accuracy.py`: `prm/valve_2d.prm` from t = 0 to {END} s (closed under the diastolic load, "
+             f"`bench/valve_2d_accuracy.py`: `prm/valve_2d.prm` with grad-div 1 (the scene before its grad-div 10) from t = 0 to {END} s (closed under the diastolic load, "
              "opening, early systole) at three fluid resolutions and three leaflet kernels, dt = 2.5e-5 s, one core per "
              f"run (two runs at a time on the machine of doc/performance.md). Reference: {reference['tag']}, the finest "
              "completed run with IB_4; differences from it in brackets. "
