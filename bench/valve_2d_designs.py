@@ -68,6 +68,23 @@ def run(design):
     return (tag, *run_scene(WORK, tag, text))
 
 
+def run_all(work, run, runs):
+    """Makes @p work and runs @p run on each of @p runs, --jobs N at a time (default 1); returns
+    the results in order."""
+    work.mkdir(parents=True, exist_ok=True)
+    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 1
+    with ThreadPoolExecutor(jobs) as pool:
+        return list(pool.map(run, runs))
+
+
+def status_text(summary, rows):
+    """A run's status for a table: 'completed', or the status and the time it stopped at."""
+    status = summary["status"]
+    if status != "completed":
+        status += f" at t = {float(rows[-1]['time']):.3f} s"
+    return status
+
+
 def mean_backflow(rows, start, end):
     """Mean of -Q_out over [start, end) times D_eff (ml/s), or None when the run ended before."""
     window = [r for r in rows if start <= float(r["time"]) < end]
@@ -77,10 +94,7 @@ def mean_backflow(rows, start, end):
 
 
 def main():
-    WORK.mkdir(parents=True, exist_ok=True)
-    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 1
-    with ThreadPoolExecutor(jobs) as pool:
-        results = list(pool.map(run, DESIGNS))
+    results = run_all(WORK, run, DESIGNS)
     what = {tag: text for tag, text, _ in DESIGNS}
     lines = ["# The 2D valve: which leaflet design seals", "",
              f"`bench/valve_2d_designs.py`: `prm/valve_2d.prm`'s scene with other leaflets, t = 0 to {END} s (dt 2.5e-5 s, "
@@ -91,9 +105,7 @@ def main():
              "|---|---|---|---|---|---|---|"]
     for tag, summary, rows in results:
         forward = sum(max(0.0, float(r["Q_out"])) * float(r["dt"]) for r in rows) * EFFECTIVE_DEPTH
-        status = summary["status"]
-        if status != "completed":
-            status += f" at t = {float(rows[-1]['time']):.3f} s"
+        status = status_text(summary, rows)
         cells = [mean_backflow(rows, 0.02, 0.05), mean_backflow(rows, 0.36, 0.46)]
         lines.append(f"| {what[tag]} | {status} | {forward:.1f} | "
                      + " | ".join("-" if c is None else f"{c:.1f}" for c in cells)

@@ -12,13 +12,12 @@ fastest point's speed over 2 ms windows of early diastole (the ringing: a closed
 would show neither), and the wall time. About 8 minutes per run on one core (16 at half the step).
 """
 import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 sys.path.insert(0, str(ROOT / "bench"))
-from valve_2d_designs import mean_backflow, run_scene  # noqa: E402
+from valve_2d_designs import mean_backflow, run_all, run_scene, status_text  # noqa: E402
 from valve_2d_scene import valve_2d_scene  # noqa: E402
 
 WORK = ROOT / "output" / "bench_valve_2d_ringing"
@@ -56,10 +55,7 @@ def window_ranges(rows, key):
 
 
 def main():
-    WORK.mkdir(parents=True, exist_ok=True)
-    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 1
-    with ThreadPoolExecutor(jobs) as pool:
-        results = list(pool.map(run, RUNS))
+    results = run_all(WORK, run, RUNS)
     what = {tag: text for tag, text, _ in RUNS}
     windows = ", ".join(f"{w:g}" for w in WINDOWS)
     lines = ["# The 2D valve: ringing of the closed leaflets, time step and leaflet viscosity", "",
@@ -72,9 +68,7 @@ def main():
              "speed range (cm/s) | peak fluid speed 0.36-0.5 s (cm/s) | wall time (s) |",
              "|---|---|---|---|---|---|---|---|"]
     for tag, summary, rows in results:
-        status = summary["status"]
-        if status != "completed":
-            status += f" at t = {float(rows[-1]['time']):.3f} s"
+        status = status_text(summary, rows)
         cells = [mean_backflow(rows, 0.02, 0.05), mean_backflow(rows, 0.36, 0.46)]
         late = [float(r["max_velocity"]) for r in rows if float(r["time"]) >= 0.36]
         lines.append(f"| {what[tag]} | {status} | "

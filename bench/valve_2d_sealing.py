@@ -17,13 +17,12 @@ closure, measured): the finer kernel couples less fluid mass to each point, and 
 takes about 45 minutes.
 """
 import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 sys.path.insert(0, str(ROOT / "bench"))
-from valve_2d_designs import mean_backflow, run_scene  # noqa: E402
+from valve_2d_designs import mean_backflow, run_all, run_scene, status_text  # noqa: E402
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 
 WORK = ROOT / "output" / "bench_valve_2d_sealing"
@@ -55,10 +54,7 @@ def volume(rows, start, end, sign):
 
 
 def main():
-    WORK.mkdir(parents=True, exist_ok=True)
-    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 1
-    with ThreadPoolExecutor(jobs) as pool:
-        results = list(pool.map(run, RUNS))
+    results = run_all(WORK, run, RUNS)
     what = {tag: text for tag, text, _ in RUNS}
     lines = ["# The 2D valve: what it takes to seal", "",
              f"`bench/valve_2d_sealing.py`: `prm/valve_2d.prm`'s scene before this study (grad-div 1) with one knob changed, t = 0 to {END} s, one core "
@@ -71,9 +67,7 @@ def main():
              "GMRES iterations per step | wall time (s) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for tag, summary, rows in results:
-        status = summary["status"]
-        if status != "completed":
-            status += f" at t = {float(rows[-1]['time']):.3f} s"
+        status = status_text(summary, rows)
         closing = volume(rows, *CLOSING, -1)
         diastolic = mean_backflow(rows, 0.36, END)
         estimate = "-" if diastolic is None else f"{closing + 0.45 * diastolic:.2f}"
