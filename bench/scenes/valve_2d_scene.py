@@ -107,23 +107,26 @@ def band(level):
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
                    leaflet_modulus=100, leaflet_viscosity=10, tether=2000, stop=5000, stop_damping=3, tip_y=0.0, open_degrees=25,
                    thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve",
-                   band_level=0, point_density=2, grad_div=10):
+                   band_level=0, point_density=2, grad_div=10, coupling_points="quadrature", leaflet_refinement=1):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
     meshed swung open by this angle about their hinges, and stopped in the closed position;
     leaflet_viscosity: their Kelvin-Voigt viscosity (poise); band_level: the fluid cells around
     the leaflets are refined this many times (0: the uniform grid); point_density: Lagrangian
-    points per Eulerian node spacing; grad_div: the fluid's grad-div stabilization."""
+    points per Eulerian node spacing; grad_div: the fluid's grad-div stabilization;
+    coupling_points: quadrature or nodes (Coupling/Part/Coupling points); leaflet_refinement:
+    the leaflets get this many times more cells along their length."""
     open_angle = math.radians(open_degrees)
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
     r = EFFECTIVE_DEPTH
-    leaflet_cells = max(4, round(1.4 / spacing))
+    leaflet_cells = max(4, round(1.4 / spacing)) * leaflet_refinement
     _, _, aortic, _, _ = leaflet_map(False, tip_y, thickness=thickness)
     corner_y = tip_y - thickness / 2 * abs(aortic[1])  # the closed tips' inner corners
     contact = "touching" if abs(corner_y) < 0.01 else ("overlapping" if corner_y < 0 else "apart")
     parts = (leaflet("leaflet-upper", False, leaflet_cells, leaflet_modulus, leaflet_viscosity, tether, stop, stop_damping, tip_y, open_angle, thickness)
              + leaflet("leaflet-lower", True, leaflet_cells, leaflet_modulus, leaflet_viscosity, tether, stop, stop_damping, tip_y, open_angle, thickness))
+    coupling_points_entry = f"    set Coupling points = {coupling_points}\n" if coupling_points != "quadrature" else ""
     give_mm = 80 * 1333.2 / (thickness * stop * 1e4) * 10 if stop else float("inf")
     return f"""# A 2D aortic valve: two leaflets in a channel with sinuses, driven by the idealised LV pressure
 # through the source resistance and loaded by the three-element Windkessel, for several cardiac
@@ -225,10 +228,10 @@ subsection Structure
 subsection Coupling
 {band(band_level)}  subsection Part leaflet-upper
     set Kernel        = {kernel}
-{f"    set Point density = {point_density:g}" + chr(10) if point_density != 2 else ""}  end
+{f"    set Point density = {point_density:g}" + chr(10) if point_density != 2 else ""}{coupling_points_entry}  end
   subsection Part leaflet-lower
     set Kernel        = {kernel}
-{f"    set Point density = {point_density:g}" + chr(10) if point_density != 2 else ""}  end
+{f"    set Point density = {point_density:g}" + chr(10) if point_density != 2 else ""}{coupling_points_entry}  end
 end
 """
 

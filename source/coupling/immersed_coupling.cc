@@ -57,6 +57,13 @@ namespace valsalva::coupling
                       "How the part is coupled to the fluid: variational (the fluid's shape functions at the "
                       "Lagrangian points) or a regularized delta kernel IB_3, IB_4, IB_6 of width one Eulerian "
                       "node spacing. The paper uses IB_3 for the wall and IB_6 for the leaflets.");
+    prm.declare_entry("Coupling points", "quadrature", Patterns::Selection("quadrature|nodes"),
+                      "Where the part meets the fluid: quadrature (Gauss points per element, chosen by Point "
+                      "density and Minimum points; the force density is spread) or nodes (one point per FE "
+                      "node: the nodal forces themselves are spread and each node moves with the fluid "
+                      "velocity interpolated there, as IBAMR's nodal quadrature; no mass matrix, and for P2 "
+                      "elements 5 to 10 times fewer points). With nodes the node spacing must stay below "
+                      "about half the Eulerian spacing, or the fluid leaks between them; the log reports it.");
     prm.declare_entry("Point density", "2", Patterns::Double(0),
                       "Lagrangian quadrature points per Eulerian node spacing along the longest deformed edge "
                       "of each element (IBAMR's rule; 2 keeps points about half a spacing apart).");
@@ -73,6 +80,7 @@ namespace valsalva::coupling
     point_density = prm.get_double("Point density");
     check_positive(path + "/Point density", point_density);
     min_points    = prm.get_integer("Minimum points");
+    nodal         = prm.get("Coupling points") == "nodes";
     search_margin = prm.get_double("Search margin");
     check_positive(path + "/Search margin", search_margin);
   }
@@ -87,7 +95,7 @@ namespace valsalva::coupling
     , fluid_mapping_(fluid_mapping)
     , hanging_node_constraints_(hanging_node_constraints)
     , comm_(part.comm())
-    , points_(part, parameters.point_density, parameters.min_points)
+    , points_(part, parameters.point_density, parameters.min_points, parameters.nodal)
   {
     reinit();
   }

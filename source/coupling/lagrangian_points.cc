@@ -31,10 +31,11 @@ namespace valsalva::coupling
 
   template <int dim>
   LagrangianPoints<dim>::LagrangianPoints(const structure::Part<dim> &part, const double point_density,
-                                          const unsigned int min_points)
+                                          const unsigned int min_points, const bool nodal)
     : part_(part)
     , point_density_(point_density)
     , min_points_(min_points == 0 ? part.discretisation().degree() + 1 : min_points)
+    , nodal_(nodal)
   {
     const ReferenceCell reference = part.triangulation().begin_active()->reference_cell();
     const unsigned int  n_vertices = reference.n_vertices();
@@ -54,6 +55,40 @@ namespace valsalva::coupling
       unit_points.push_back(0.5 * (unit_points[e[0]] + unit_points[e[1]]));
     edge_values_ = std::make_unique<FEValues<dim>>(part.mapping(), part.fe(), Quadrature<dim>(unit_points),
                                                    update_values | update_quadrature_points);
+    if (nodal_)
+      find_owned_nodes();
+  }
+
+  template <int dim>
+  void LagrangianPoints<dim>::find_owned_nodes()
+  {
+    // The DoFs of one node are the dim shape functions with the same index within the base
+    // element (FESystem of dim scalar Lagrange elements); each owned node is met on an owned cell.
+    const auto        &fe = part_.fe();
+    const unsigned int n  = fe.n_dofs_per_cell();
+    FEValues<dim>      support(part_.mapping(), fe, Quadrature<dim>(fe.get_unit_support_points()), update_quadrature_points);
+    std::vector<types::global_dof_index> dofs(n);
+    const IndexSet                      &owned = part_.locally_owned_dofs();
+    std::vector<bool>                    seen(owned.n_elements(), false);
+    for (const auto &cell : part_.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          support.reinit(cell);
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const auto [component, index] = fe.system_to_component_index(i);
+              if (component != 0 || !owned.is_element(dofs[i]) || seen[owned.index_within_set(dofs[i])])
+                continue;
+              std::array<types::global_dof_index, dim> node;
+              for (unsigned int j = 0; j < n; ++j)
+                if (fe.system_to_component_index(j).second == index)
+                  node[fe.system_to_component_index(j).first] = dofs[j];
+              seen[owned.index_within_set(dofs[i])] = true;
+              node_dofs_.push_back(node);
+              reference_nodes_.push_back(support.quadrature_point(i));
+            }
+        }
   }
 
   template <int dim>
@@ -95,6 +130,21 @@ namespace valsalva::coupling
   bool LagrangianPoints<dim>::update(const TrilinosWrappers::MPI::Vector &d, const double dx)
   {
     const std::vector<double> edges = longest_edges(d);
+    if (nodal_)
+      {
+        // Neighbouring nodes of a quadratic element's edge are half an edge apart.
+        double largest = 0;
+        for (const double e : edges)
+          largest = std::max(largest, e / part_.discretisation().degree());
+        largest_node_gap_ = Utilities::MPI::max(largest, part_.comm()) / dx;
+        const bool first  = positions_.empty() && !node_dofs_.empty();
+        positions_.resize(node_dofs_.size());
+        weights_.assign(node_dofs_.size(), 1.0);
+        for (unsigned int k = 0; k < node_dofs_.size(); ++k)
+          for (unsigned int c = 0; c < dim; ++c)
+            positions_[k][c] = reference_nodes_[k][c] + d[node_dofs_[k][c]];
+        return Utilities::MPI::logical_or(first, part_.comm());
+      }
     std::vector<unsigned int> rule(edges.size());
     for (unsigned int c = 0; c < edges.size(); ++c)
       rule[c] = std::max(min_points_, static_cast<unsigned int>(std::ceil(point_density_ * edges[c] / dx - 1e-12)));
@@ -125,6 +175,8 @@ namespace valsalva::coupling
   template <int dim>
   std::pair<unsigned int, unsigned int> LagrangianPoints<dim>::rule_range() const
   {
+    if (nodal_)
+      return {1, 1};
     unsigned int lo = rule_.empty() ? 0 : *std::min_element(rule_.begin(), rule_.end());
     unsigned int hi = rule_.empty() ? 0 : *std::max_element(rule_.begin(), rule_.end());
     return {Utilities::MPI::min(rule_.empty() ? 1000u : lo, part_.comm()), Utilities::MPI::max(hi, part_.comm())};
@@ -135,6 +187,14 @@ namespace valsalva::coupling
   {
     const FEValuesExtractors::Vector vector(0);
     std::vector<Tensor<1, dim>>      result, cell_values;
+    if (nodal_)
+      {
+        result.resize(node_dofs_.size());
+        for (unsigned int k = 0; k < node_dofs_.size(); ++k)
+          for (unsigned int c = 0; c < dim; ++c)
+            result[k][c] = field[node_dofs_[k][c]];
+        return result;
+      }
     result.reserve(positions_.size());
     unsigned int c = 0;
     for (const auto &cell : part_.dof_handler().active_cell_iterators())
@@ -155,6 +215,14 @@ namespace valsalva::coupling
   {
     AssertDimension(point_values.size(), positions_.size());
     b = 0;
+    if (nodal_)
+      {
+        for (unsigned int k = 0; k < node_dofs_.size(); ++k)
+          for (unsigned int c = 0; c < dim; ++c)
+            b[node_dofs_[k][c]] = point_values[k][c];
+        b.compress(VectorOperation::insert);
+        return;
+      }
     const FEValuesExtractors::Vector             vector(0);
     const unsigned int                           n = part_.fe().n_dofs_per_cell();
     Vector<double>                               cell_b(n);

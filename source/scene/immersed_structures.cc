@@ -94,6 +94,8 @@ namespace valsalva
     std::unique_ptr<structure::FibreField<dim>>            fibres;
     structure::MaterialMap                                 materials;
     std::unique_ptr<structure::ElasticForces<dim>>         forces;
+    /// Turns nodal vectors into fields at the coupling's points; none for nodal points, whose
+    /// point values are the nodal vectors themselves.
     std::unique_ptr<structure::ForceDensityProjection<dim>> projection;
     std::unique_ptr<coupling::ImmersedCoupling<dim>>       coupling;
     std::unique_ptr<io::PvdRecord>                         record;
@@ -106,6 +108,14 @@ namespace valsalva
            adjoint_defect = 0;
     structure::BoundaryShape<dim> shape; ///< of the enclosing boundary
     unsigned int max_rule = 0;
+
+    void project(const Vector &nodal, Vector &field) const
+    {
+      if (projection)
+        projection->project(nodal, field);
+      else
+        field = nodal;
+    }
 
     Vector ghosted(const Vector &owned) const
     {
@@ -159,7 +169,8 @@ namespace valsalva
         c->fibres     = std::make_unique<structure::FibreField<dim>>(*c->part, p.fibres);
         c->materials  = p.build_materials(0);
         c->forces     = std::make_unique<structure::ElasticForces<dim>>(*c->part, c->materials, *c->fibres, p.conditions);
-        c->projection = std::make_unique<structure::ForceDensityProjection<dim>>(*c->part, parameters_.lumped_mass);
+        if (!parameters_.parts.at(p.name).nodal)
+          c->projection = std::make_unique<structure::ForceDensityProjection<dim>>(*c->part, parameters_.lumped_mass);
         c->coupling   = std::make_unique<coupling::ImmersedCoupling<dim>>(parameters_.parts.at(p.name), *c->part,
                                                                          fluid.dof_handler(), fluid.mapping(),
                                                                          fluid.hanging_node_constraints());
@@ -177,8 +188,10 @@ namespace valsalva
       lines.push_back("coupled part " + p->part->name() + ": " + p->parameters->discretisation.element + ", " +
                       std::to_string(p->part->triangulation().n_active_cells()) + " cells, " +
                       std::to_string(p->part->n_dofs()) + " DoFs, kernel " +
-                      coupling::kernel_name(p->coupling->parameters().kernel) + ", point density " +
-                      Utilities::to_string(p->coupling->parameters().point_density));
+                      coupling::kernel_name(p->coupling->parameters().kernel) +
+                      (p->coupling->parameters().nodal ? ", points at the nodes" :
+                                                         ", point density " +
+                                                           Utilities::to_string(p->coupling->parameters().point_density)));
     return lines;
   }
 
@@ -250,7 +263,12 @@ namespace valsalva
         p->energy = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
         log_ << "Coupled part " << p->part->name() << ": " << p->coupling->n_global_points()
              << " Lagrangian points, Eulerian spacing " << p->coupling->spacing() << " cm, kernel "
-             << coupling::kernel_name(p->coupling->parameters().kernel) << std::endl;
+             << coupling::kernel_name(p->coupling->parameters().kernel);
+        if (p->coupling->points().nodal())
+          log_ << ", at the nodes (largest node gap " << std::setprecision(2)
+               << p->coupling->points().largest_node_gap() << std::setprecision(6)
+               << " Eulerian spacings; above about 0.5 the fluid leaks between them)";
+        log_ << std::endl;
       }
   }
 
@@ -271,7 +289,7 @@ namespace valsalva
           TimerOutput::Scope t(timer_, "coupling: interpolation");
           Vector b = part.make_vector();
           p->coupling->interpolate(fluid_.solution(), b);
-          p->projection->project(b, p->U_start);
+          p->project(b, p->U_start);
         }
         p->d_start = part.make_vector();
         p->d_start = part.displacement();
@@ -292,7 +310,7 @@ namespace valsalva
               AssertThrow(false, ExcSceneError("Stability guard at t = " + Utilities::to_string(fluid_.time()) +
                                                " s: " + message.str()));
             }
-          p->projection->project(f, F);
+          p->project(f, F);
           p->F_half = p->ghosted(F);
         }
         {
@@ -328,7 +346,7 @@ namespace valsalva
         {
           TimerOutput::Scope t(timer_, "coupling: interpolation");
           p->coupling->interpolate(midpoint, b);
-          p->projection->project(b, U_half);
+          p->project(b, U_half);
         }
         // Diagnostics of the operators at this step: the spread force integrates to the total
         // Lagrangian force, and <spread(F), u> = <F, interpolate(u)>.

@@ -11,7 +11,10 @@
 //     shape functions both reproduce linear fields;
 //  4. the adaptive Lagrangian rule: a Q1 square of side a, stretched by 3 along x, gets
 //     n = ceil(2 * 3a / dx) Gauss points per direction (IBAMR's rule with density 2);
-//  5. the search is redone only after a point moved more than the margin.
+//  5. the search is redone only after a point moved more than the margin;
+//  6. nodal points (Coupling points = nodes) on the Q2 ring and on a P2 tetrahedral shell: one
+//     point per FE node, and properties 1-3 and 5 hold as above (spreading the nodal vector
+//     spreads the nodal forces; interpolation gives the nodes the kernel-interpolated velocity).
 // All expected values follow from the definitions; nothing is recorded from the code.
 #include <valsalva/coupling/immersed_coupling.h>
 
@@ -116,10 +119,11 @@ namespace
   std::string yes(const bool b) { return b ? "yes" : "no"; }
 
   template <int dim>
-  void check_kernel(const Fluid<dim> &fluid, structure::Part<dim> &part, const Kernel kernel)
+  void check_kernel(const Fluid<dim> &fluid, structure::Part<dim> &part, const Kernel kernel, const bool nodal = false)
   {
     CouplingParameters parameters;
     parameters.kernel        = kernel;
+    parameters.nodal         = nodal;
     parameters.point_density = dim == 2 ? 2 : 1; // fewer points in 3D: the properties do not depend on it
     ImmersedCoupling<dim> coupling(parameters, part, fluid.dofs, fluid.mapping, fluid.hanging);
     const std::string moved_z = "0.03*sin(4*z)";
@@ -194,7 +198,12 @@ namespace
         return first_components({{1 + 2 * p[0] - p[1], 3 * p[1] + 0.5 * p[0], dim == 3 ? p[dim - 1] - p[0] + 0.2 : 0}});
       });
 
-    out() << dim << "D " << kernel_name(kernel) << " (" << coupling.n_global_points() << " points, h = " << coupling.spacing() << "):\n"
+    out() << dim << "D " << kernel_name(kernel) << (nodal ? " at the nodes of " + part.discretisation().element : "")
+          << " (" << coupling.n_global_points() << " points, h = " << coupling.spacing() << "):\n";
+    if (nodal)
+      out() << "  one point per node (DoFs / dim = " << part.n_dofs() / dim
+            << "): " << yes(coupling.n_global_points() == part.n_dofs() / dim) << "\n";
+    out()
           << "  adjoint at the points, relative defect < 1e-12: " << yes(std::abs(eulerian - lagrangian) < 1e-12 * scale) << "\n"
           << "  adjoint at FE level, relative defect < 1e-12: "
           << yes(std::abs(fe_eulerian - fe_lagrangian) < 1e-12 * std::abs(fe_lagrangian)) << "\n"
@@ -225,6 +234,7 @@ int main(int argc, char **argv)
                             MPI_COMM_WORLD);
   for (const auto kernel : {Kernel::variational, Kernel::ib3, Kernel::ib4, Kernel::ib6})
     check_kernel(fluid, ring, kernel);
+  check_kernel(fluid, ring, Kernel::ib4, true);
   {
     // 3D: a Q1 spherical shell (6 cells) in the unit cube; every fluid cell is a box.
     Fluid<3>           fluid_3d;
@@ -233,6 +243,11 @@ int main(int argc, char **argv)
                              MPI_COMM_WORLD);
     for (const auto kernel : {Kernel::ib4, Kernel::ib6})
       check_kernel(fluid_3d, shell, kernel);
+    // The same shell in tetrahedra with P2 elements, coupled at its nodes.
+    structure::Part<3> p2_shell("shell",
+                                structure::PartDiscretisation::generated("P2", "hyper_shell", "0.5, 0.5, 0.5 : 0.15 : 0.25 : 6 : true", 0),
+                                MPI_COMM_WORLD);
+    check_kernel(fluid_3d, p2_shell, Kernel::ib6, true);
   }
 
   // The adaptive rule on a Q1 square of side a = 0.1, stretched by 3 along x.

@@ -45,6 +45,7 @@ namespace valsalva::coupling
     Kernel       kernel        = Kernel::ib4;
     double       point_density = 2;   ///< Lagrangian points per Eulerian spacing
     unsigned int min_points    = 0;   ///< per direction; 0: element degree + 1
+    bool         nodal         = false; ///< the part's FE nodes are the points (Coupling points = nodes)
     double       search_margin = 0.5; ///< in Eulerian spacings: movement allowed between searches
 
     static void declare_parameters(dealii::ParameterHandler &prm);
