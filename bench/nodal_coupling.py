@@ -8,7 +8,7 @@ quadrature, the default) against the FE nodes (Coupling points = nodes), in one 
    each with both kinds of points: forward and leak volume, peak flow, peak leaflet
    displacement, wall time. The reference is quadrature on the refined leaflet mesh.
 2. The 3D demo (prm/aortic_root_demo.prm, 3 steps, 2 ranks) with the leaflets' points at
-   quadrature points and at nodes (the wall keeps its Gauss points: its Q1 nodes are up to 1.3
+   quadrature points and at nodes (the shipped scene) (the wall keeps its Gauss points: its Q1 nodes are up to 1.3
    spacings apart): points, max fluid speed after each step, time by phase.
 
 Writes doc/nodal-coupling.md. Two 2D runs at a time (one core each), then the 3D runs.
@@ -61,8 +61,9 @@ def execute(prm_text, tag, command):
 def points_of(log_text):
     """Lagrangian points per part and the largest node gap, from the run's log."""
     parts = {}
-    for m in re.finditer(r"Coupled part (\S+): (\d+) Lagrangian points[^\n]*?(?:largest node gap ([0-9.]+))?", log_text):
-        parts[m.group(1)] = (int(m.group(2)), m.group(3))
+    for m in re.finditer(r"Coupled part (\S+): (\d+) Lagrangian points([^\n]*)", log_text):
+        gap = re.search(r"largest node gap ([0-9.]+)", m.group(3))
+        parts[m.group(1)] = (int(m.group(2)), gap.group(1) if gap else None)
     return parts
 
 
@@ -89,10 +90,11 @@ def demo_3d(points):
     text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
     tag = f"3D demo, leaflets at {points}"
     text = text.replace("output/aortic_root_demo", str(WORK / slug(tag)))
-    if points == "nodes":
-        text = re.sub(r"(subsection Part leaflet-\d\n\s*set Kernel\s*= IB_6\n)\s*set Minimum points = 0\n",
-                      r"\1    set Coupling points = nodes\n", text)
-        assert text.count("Coupling points = nodes") == 3, "the demo's Coupling section changed: update this bench"
+    # The leaflets' coupling entry, whichever of the two the shipped demo has.
+    rule = "    set Coupling points = nodes\n" if points == "nodes" else "    set Minimum points = 0\n"
+    text, n = re.subn(r"(subsection Part leaflet-\d\n\s*set Kernel\s*= IB_6\n)\s*set (Minimum points = 0|Coupling points = nodes)\n",
+                      lambda m: m.group(1) + rule, text)
+    assert n == 3, "the demo's Coupling section changed: update this bench"
     summary, log_text = execute(text, tag, ["mpirun", "-np", "2", str(VALSALVA)])
     row = dict(tag=tag, status=summary["status"], wall=summary.get("wall_time", 0), parts=points_of(log_text),
                phases=summary.get("wall_time_by_phase", {}))
@@ -134,7 +136,8 @@ def main():
                      f"{relative(r['backward'], ref['backward'])} | {relative(r['peak_flow'], ref['peak_flow'])} | "
                      f"{relative(r['displacement'], ref['displacement'])} |")
     lines += ["", "## The 3D demo, 3 steps on 2 ranks", "",
-              "`prm/aortic_root_demo.prm` as shipped, and with `Coupling points = nodes` for the three leaflets. "
+              "`prm/aortic_root_demo.prm` with the three leaflets at Gauss points (`Minimum points = 0`) and at their nodes "
+              "(`Coupling points = nodes`, as shipped). "
               "Max |u| after each step; time by phase from summary.json (s).", "",
               "| run | points (wall + leaflets) | max \\|u\\| (cm/s) | fluid solve | points + search | interpolation | "
               "spreading | forces | total wall time |", "|---|---|---|---|---|---|---|---|---|"]

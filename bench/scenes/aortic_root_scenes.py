@@ -50,16 +50,17 @@ def leaflet(k, kernel="IB_6"):
   end
 '''
 
-def coupling_part(name, kernel, minimum_points):
+def coupling_part(name, kernel, minimum_points, points="quadrature"):
+    rule = (f"    set Minimum points = {minimum_points}\n" if points == "quadrature" else
+            f"    set Coupling points = {points}\n")
     return f"""  subsection Part {name}
     set Kernel         = {kernel}
-    set Minimum points = {minimum_points}
-  end
+{rule}  end
 """
 
 
 def scene(out, description, coarse, level, dt, end, output_interval, progress, header, kappa_wall, kappa_leaflet,
-          wall_c, regions_level, minimum_points=0, start=0):
+          wall_c, regions_level, minimum_points=0, start=0, leaflet_points="quadrature"):
     h = 5.5 / coarse
     inlet = h * (2 if coarse == 16 else 1)  # half side of the inlet square, inside the annulus (r 1.35)
     nz = 2 * coarse
@@ -140,8 +141,8 @@ subsection Structure
 
 subsection Coupling
   set Max displacement per step = 0.5
-''' + "".join(coupling_part(name, kernel, minimum_points) for name, kernel in
-                  [("wall", "IB_3"), ("leaflet-1", "IB_6"), ("leaflet-2", "IB_6"), ("leaflet-3", "IB_6")]) + '''end
+''' + coupling_part("wall", "IB_3", minimum_points) + "".join(
+        coupling_part(f"leaflet-{k}", "IB_6", minimum_points, leaflet_points) for k in (1, 2, 3)) + '''end
 '''
 
 full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): the model of the shared CT
@@ -157,14 +158,21 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 '''
 demo_header = '''# prm/aortic_root.prm on the coarsest grid, 3 steps from t = 0.05 s (the LV pressure nears the
 # aortic pressure): the whole pipeline (CT -> model -> coupled run -> ParaView files) in one
-# scene, and the short measured run behind the cost estimate of prm/aortic_root.prm
-# (doc/performance.md). Not yet the scripts/run-demo default: a step costs 40 s on one rank
-# (the coupling of 2e5 Lagrangian points dominates), and the Q2 node spacing of 3.4 mm
-# gives the leaflets' IB_6 kernel a width of 2 cm, so this is no converged physics. With one
-# coupling point per element (Coupling/.../Minimum points = 1) and dt 5e-4 s a leaflet element
-# inverts in the second step (measured; the cause is not diagnosed yet).
+# scene. The Q2 node spacing of 3.4 mm gives the leaflets' IB_6 kernel a width of 2 cm, so this
+# is no converged physics. The leaflets are coupled at their P2 nodes (Coupling points = nodes:
+# 7277 points per leaflet instead of 67000 Gauss points; nodes up to 0.85 spacings apart): 3
+# steps take 15 s on 2 ranks instead of 56 s, with the same max fluid speed to 4 digits
+# (doc/nodal-coupling.md). The wall keeps its Gauss points (its Q1 nodes are up to 1.3 spacings
+# apart). Not yet the scripts/run-demo default: continued past t = 0.056 s, the wall's elastic
+# energy grows exponentially (doubling about every millisecond) and the run stops at t = 0.061 s
+# (with the wall at its Gauss points and at its nodes alike; doc/performance.md). The estimate of
+# prm/aortic_root.prm was measured with this scene at Gauss points (prm/aortic_root.prm keeps
+# them: its leaflet mesh is coarser than its fluid grid). One Gauss point per P2 element
+# (Minimum points = 1) inverts a leaflet element in the second step: a one-point rule does not
+# integrate the P2 shape functions (a vertex function is -1/8 at the centroid, its mean -1/20),
+# so even a uniform fluid velocity gives the nodes alternating velocities.
 '''
 open("prm/aortic_root.prm", "w").write(scene("output/aortic_root", "The paper's aortic root, fresh leaflets, 0.86 mm",
     16, 1, 2.5e-5, 0.8, 400, 20, full_header, 10000, 10000, 1000, 1))
 open("prm/aortic_root_demo.prm", "w").write(scene("output/aortic_root_demo", "Aortic root demo: coarse grid, early systole",
-    8, 0, 2e-4, 0.0506, 1, 1, demo_header, 1000, 1000, 1000, 0, start=0.05))
+    8, 0, 2e-4, 0.0506, 1, 1, demo_header, 1000, 1000, 1000, 0, start=0.05, leaflet_points="nodes"))
