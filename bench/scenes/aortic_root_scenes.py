@@ -165,8 +165,9 @@ demo_header = '''# prm/aortic_root.prm on the coarsest grid, 3 steps from t = 0.
 # (doc/nodal-coupling.md). The wall keeps its Gauss points (its Q1 nodes are up to 1.3 spacings
 # apart). Not yet the scripts/run-demo default: continued past t = 0.056 s, the wall's elastic
 # energy grows exponentially (doubling about every millisecond) and the run stops at t = 0.061 s
-# (with the wall at its Gauss points and at its nodes alike; a stiffer tether makes it start
-# earlier: likely the explicit coupling's limit at this dt; doc/performance.md). The estimate of
+# (with the wall at its Gauss points and at its nodes alike; a stiffer tether brings it
+# forward, dt 1e-4 s delays it to t = 0.059 s, when the forward flow starts; cause open;
+# doc/performance.md). The estimate of
 # prm/aortic_root.prm was measured with this scene at Gauss points (prm/aortic_root.prm keeps
 # them: its leaflet mesh is coarser than its fluid grid). One Gauss point per P2 element
 # (Minimum points = 1) inverts a leaflet element in the second step: a one-point rule does not
