@@ -7,7 +7,7 @@ quadrature, the default) against the FE nodes (Coupling points = nodes), in one 
    nodes about one Eulerian spacing apart) and with twice as many cells along (half a spacing),
    each with both kinds of points: forward and leak volume, peak flow, peak leaflet
    displacement, wall time. The reference is quadrature on the refined leaflet mesh.
-2. The 3D demo (prm/aortic_root_demo.prm, 3 steps, 2 ranks) with the leaflets' points at
+2. The first 3 steps of the 3D demo (prm/aortic_root_demo.prm, 2 ranks) with the leaflets' points at
    quadrature points and at nodes (the shipped scene) (the wall keeps its Gauss points: its Q1 nodes are up to 1.3
    spacings apart): points, max fluid speed after each step, time by phase.
 
@@ -90,6 +90,8 @@ def demo_3d(points):
     text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
     tag = f"3D demo, leaflets at {points}"
     text = text.replace("output/aortic_root_demo", str(WORK / slug(tag)))
+    text, n = re.subn(r"set End time   = [0-9.]+", "set End time   = 0.0506", text)  # 3 steps from 0.05 s
+    assert n == 1 and "set Start time = 0.05\n" in text, "the demo's time stepping changed: update this bench"
     # The leaflets' coupling entry, whichever of the two the shipped demo has.
     rule = "    set Coupling points = nodes\n" if points == "nodes" else "    set Minimum points = 0\n"
     text, n = re.subn(r"(subsection Part leaflet-\d\n\s*set Kernel\s*= IB_6\n)\s*set (Minimum points = 0|Coupling points = nodes)\n",
@@ -136,7 +138,7 @@ def main():
                      f"{relative(r['backward'], ref['backward'])} | {relative(r['peak_flow'], ref['peak_flow'])} | "
                      f"{relative(r['displacement'], ref['displacement'])} |")
     lines += ["", "## The 3D demo, 3 steps on 2 ranks", "",
-              "`prm/aortic_root_demo.prm` with the three leaflets at Gauss points (`Minimum points = 0`) and at their nodes "
+              "The first 3 steps of `prm/aortic_root_demo.prm` with the three leaflets at Gauss points (`Minimum points = 0`) and at their nodes "
               "(`Coupling points = nodes`, as shipped). "
               "Max |u| after each step; time by phase from summary.json (s).", "",
               "| run | points (wall + leaflets) | max \\|u\\| (cm/s) | fluid solve | points + search | interpolation | "
