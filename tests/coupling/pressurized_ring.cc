@@ -4,6 +4,8 @@
 // in the scene's header) within 1.5 % at the shipped resolution and within 1 % with the ring's
 // mesh refined once more (measured: -0.07 % and -0.31 %; the tolerance covers the slow leak of
 // the enclosed fluid). The ring must also stay circular (radius spread < 1 % of the radius).
+// The same bound of 1 % holds for the ring refined twice and coupled at its nodes (Coupling
+// points = nodes, nodes up to 0.72 spacings apart; measured -0.29 %).
 #include "coupled_rings.h"
 
 using namespace valsalva::testing;
@@ -12,12 +14,14 @@ int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const double exact = 145.5128;
-  for (const unsigned int refinements : {1u, 2u})
+  for (const auto &[refinements, nodal] : {std::pair{1u, false}, std::pair{2u, false}, std::pair{2u, true}})
     {
       std::string scene = ring_scene("prm/benchmarks/pressurized_ring_2d.prm", "output_pressurized_ring", "0.02");
       scene = replace(scene, "0.15 : 0.2 : 16 : true\n      set Global refinements  = 1",
                       "0.15 : 0.2 : 16 : true\n      set Global refinements  = " + std::to_string(refinements));
-      out() << "ring mesh refined " << refinements << " time(s): ";
+      if (nodal)
+        scene = replace(scene, "set Kernel                 = IB_4", "set Kernel                 = IB_4\n    set Coupling points        = nodes");
+      out() << "ring mesh refined " << refinements << " time(s)" << (nodal ? ", coupled at its nodes" : "") << ": ";
       if (run_scene_reporting_status(scene, "pressurized_ring.prm").status != 0)
         continue;
       auto         c  = read_csv_columns("output_pressurized_ring/timeseries.csv");
