@@ -129,22 +129,26 @@ namespace valsalva::coupling
   template <int dim>
   bool LagrangianPoints<dim>::update(const TrilinosWrappers::MPI::Vector &d, const double dx)
   {
-    const std::vector<double> edges = longest_edges(d);
     if (nodal_)
       {
-        // Neighbouring nodes of a quadratic element's edge are half an edge apart.
-        double largest = 0;
-        for (const double e : edges)
-          largest = std::max(largest, e / part_.discretisation().degree());
-        largest_node_gap_ = Utilities::MPI::max(largest, part_.comm()) / dx;
-        const bool first  = positions_.empty() && !node_dofs_.empty();
+        const bool first = Utilities::MPI::logical_or(positions_.empty() && !node_dofs_.empty(), part_.comm());
+        if (first)
+          {
+            // The gap is reported once, at the start; neighbouring nodes of a quadratic
+            // element's edge are half an edge apart.
+            double largest = 0;
+            for (const double e : longest_edges(d))
+              largest = std::max(largest, e / part_.discretisation().degree());
+            largest_node_gap_ = Utilities::MPI::max(largest, part_.comm()) / dx;
+          }
         positions_.resize(node_dofs_.size());
         weights_.assign(node_dofs_.size(), 1.0);
         for (unsigned int k = 0; k < node_dofs_.size(); ++k)
           for (unsigned int c = 0; c < dim; ++c)
             positions_[k][c] = reference_nodes_[k][c] + d[node_dofs_[k][c]];
-        return Utilities::MPI::logical_or(first, part_.comm());
+        return first;
       }
+    const std::vector<double> edges = longest_edges(d);
     std::vector<unsigned int> rule(edges.size());
     for (unsigned int c = 0; c < edges.size(); ++c)
       rule[c] = std::max(min_points_, static_cast<unsigned int>(std::ceil(point_density_ * edges[c] / dx - 1e-12)));

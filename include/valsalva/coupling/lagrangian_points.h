@@ -49,7 +49,7 @@ namespace valsalva::coupling
     /// Points per direction of the finest and coarsest element rule on this rank (1, 1 for nodes).
     std::pair<unsigned int, unsigned int> rule_range() const;
     bool nodal() const { return nodal_; }
-    /// Nodal points: the largest distance between neighbouring nodes of an element at the last
+    /// Nodal points: the largest distance between neighbouring nodes of an element at the first
     /// update, over all ranks, in Eulerian spacings (above about 0.5 the fluid leaks through).
     double largest_node_gap() const { return largest_node_gap_; }
 
