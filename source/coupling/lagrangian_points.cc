@@ -89,6 +89,7 @@ namespace valsalva::coupling
               reference_nodes_.push_back(support.quadrature_point(i));
             }
         }
+    weights_.assign(node_dofs_.size(), 1.0);
   }
 
   template <int dim>
@@ -142,7 +143,6 @@ namespace valsalva::coupling
             largest_node_gap_ = Utilities::MPI::max(largest, part_.comm()) / dx;
           }
         positions_.resize(node_dofs_.size());
-        weights_.assign(node_dofs_.size(), 1.0);
         for (unsigned int k = 0; k < node_dofs_.size(); ++k)
           for (unsigned int c = 0; c < dim; ++c)
             positions_[k][c] = reference_nodes_[k][c] + d[node_dofs_[k][c]];
