@@ -7,6 +7,7 @@
 #include <valsalva/io/output_files.h>
 #include <valsalva/scene/part_output.h>
 #include <valsalva/structure/fibres.h>
+#include <valsalva/structure/kuhn_split.h>
 #include <valsalva/structure/part.h>
 
 #include <deal.II/base/numbers.h>
@@ -92,6 +93,17 @@ namespace valsalva::image
       return {sum / n, worst};
     }
 
+    /// Keeps in @p r the worst leaflet's figures (the median of the first).
+    void keep_worst(ModelReport &r, const MeshQuality &hexes, const TetrahedralQuality &tets, const bool first)
+    {
+      if (first || hexes.min_scaled_jacobian < r.leaflet_hex_quality.min_scaled_jacobian)
+        r.leaflet_hex_quality = hexes;
+      const double median = first ? tets.median_volume_quality : r.leaflet_quality.median_volume_quality;
+      if (first || tets.min_volume_quality < r.leaflet_quality.min_volume_quality)
+        r.leaflet_quality = tets;
+      r.leaflet_quality.median_volume_quality = median;
+    }
+
     /// The numbers of summary.md for scripts (bench/).
     void write_summary_json(const ModelReport &r, const std::string &file_name)
     {
@@ -113,6 +125,10 @@ namespace valsalva::image
         .set("wall_to_exact_mean", r.wall_to_exact_mean)
         .set("wall_to_exact_max", r.wall_to_exact_max)
         .set("leaflet_cells", static_cast<long long>(r.leaflet_cells))
+        .set("leaflet_min_scaled_jacobian", r.leaflet_hex_quality.min_scaled_jacobian)
+        .set("leaflet_min_volume_quality", r.leaflet_quality.min_volume_quality)
+        .set("leaflet_median_volume_quality", r.leaflet_quality.median_volume_quality)
+        .set("leaflet_slivers", static_cast<long long>(r.leaflet_quality.slivers))
         .set("open_area_fraction", r.closure.open_area_fraction)
         .set("leaflet_outside_depth", r.closure.outside_depth)
         .set("wall_time", seconds);
@@ -156,6 +172,12 @@ namespace valsalva::image
           << "- boundary ids: 1 inlet cut, 2 outlet cut, 3 lumen surface, 4 outer surface\n\n"
           << "## Leaflets (P2 tetrahedra, Poisson fibres)\n\n"
           << "- each " << r.leaflet_cells << " cells, " << r.leaflet_dofs << " DoFs\n"
+          << "- hexahedra before the split into tetrahedra: minimum scaled Jacobian "
+          << r.leaflet_hex_quality.min_scaled_jacobian << " (worst leaflet)\n"
+          << "- tetrahedra: volume quality 6 sqrt(2) V / l_rms^3 (1 regular) minimum "
+          << r.leaflet_quality.min_volume_quality << " (worst leaflet, at " << r.leaflet_quality.worst_cell_centre
+          << "), median " << r.leaflet_quality.median_volume_quality << "; " << r.leaflet_quality.slivers
+          << " slivers below " << TetrahedralQuality::sliver_threshold << "\n"
           << "- closed valve: projected open area " << 100 * r.closure.open_area_fraction << " % of the orifice ("
           << r.closure.orifice_area << " cm^2)\n"
           << "- vertices inside the segmented lumen: " << 100 * r.closure.inside_fraction << " %, the others at most "
@@ -277,7 +299,14 @@ namespace valsalva::image
         Triangulation<3>  hexes, tets;
         hexes.copy_triangulation(*leaflets.meshes[k]);
         to_output_frame(hexes);
-        GridGenerator::convert_hypercube_to_simplex_mesh(hexes, tets);
+        structure::split_into_kuhn_tetrahedra(hexes, tets);
+        keep_worst(report, hexahedral_quality(hexes), tetrahedral_quality(tets), k == 0);
+        AssertThrow(report.leaflet_hex_quality.inverted_cells == 0 && report.leaflet_quality.inverted_cells == 0,
+                    ExcSceneError(name + " has inverted cells (the worst at " +
+                                  Utilities::to_string(report.leaflet_quality.worst_cell_centre[0]) + ", " +
+                                  Utilities::to_string(report.leaflet_quality.worst_cell_centre[1]) + ", " +
+                                  Utilities::to_string(report.leaflet_quality.worst_cell_centre[2]) +
+                                  "): use fewer Leaflets/Cells or a thinner Leaflets/Thickness"));
         io::write_msh(tets, folder + name + ".msh");
         // Read back as the simulator does: a P2 part with the Poisson fibres.
         structure::PartDiscretisation d;

@@ -51,17 +51,20 @@ namespace valsalva::image
                                                                  : settings.centre_angles[k];
     for (unsigned int k = 0; k < 3; ++k)
       {
-        leaflets.meshes[k] = std::make_unique<Triangulation<3>>();
-        structure::make_idealised_leaflet(*leaflets.meshes[k], g);
+        // The idealised leaflet's mid-surface, turned to its sinus and stretched radially to the
+        // root's radius at each height. The plate is built around the stretched surface: the
+        // stretch varies steeply with height near the annulus, and stretching a finished plate
+        // there tangled its cells (negative Jacobians on the real CT's belly).
         const double centre_angle = leaflets.centre_angles[k];
-        GridTools::transform(
-          [&](const Point<3> &q) {
-            const double r     = std::hypot(q[0], q[1]);
-            const double theta = std::atan2(q[1], q[0]) + centre_angle;
-            const double scale = root.root_radius(q[2], theta) * (1 - settings.clearance) / R;
-            return annulus.centre + q[2] * annulus.normal + r * scale * annulus.ray(theta);
-          },
-          *leaflets.meshes[k]);
+        auto         in_root      = [&](const double s, const double t) {
+          const Point<3> q     = g.mid_surface(s, t);
+          const double   r     = std::hypot(q[0], q[1]);
+          const double   theta = std::atan2(q[1], q[0]) + centre_angle;
+          const double   scale = root.root_radius(q[2], theta) * (1 - settings.clearance) / R;
+          return Point<3>(annulus.centre + q[2] * annulus.normal + r * scale * annulus.ray(theta));
+        };
+        leaflets.meshes[k] = std::make_unique<Triangulation<3>>();
+        structure::make_leaflet_plate(*leaflets.meshes[k], g, in_root);
       }
     return leaflets;
   }

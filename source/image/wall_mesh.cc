@@ -68,32 +68,4 @@ namespace valsalva::image
               }
           }
   }
-
-  MeshQuality hexahedral_quality(const Triangulation<3> &tria)
-  {
-    MeshQuality q;
-    for (const auto &cell : tria.active_cell_iterators())
-      {
-        double worst = 1;
-        for (unsigned int v = 0; v < 8; ++v)
-          {
-            Tensor<1, 3> e[3];
-            for (unsigned int d = 0; d < 3; ++d)
-              {
-                // The edge toward the neighbour in direction d, pointing along +d.
-                const unsigned int w = v ^ (1u << d);
-                e[d]                 = ((v >> d) & 1 ? -1.0 : 1.0) * (cell->vertex(w) - cell->vertex(v));
-              }
-            const double det = e[0] * cross_product_3d(e[1], e[2]);
-            worst            = std::min(worst, det / (e[0].norm() * e[1].norm() * e[2].norm()));
-          }
-        if (worst < q.min_scaled_jacobian)
-          {
-            q.min_scaled_jacobian = worst;
-            q.worst_cell_centre   = cell->center();
-          }
-        q.inverted_cells += worst <= 0;
-      }
-    return q;
-  }
 } // namespace valsalva::image

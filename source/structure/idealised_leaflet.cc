@@ -67,6 +67,12 @@ namespace valsalva::structure
 
   void make_idealised_leaflet(Triangulation<3> &tria, const IdealisedLeafletGeometry &g)
   {
+    make_leaflet_plate(tria, g, [&g](const double s, const double t) { return g.mid_surface(s, t); });
+  }
+
+  void make_leaflet_plate(Triangulation<3> &tria, const IdealisedLeafletGeometry &g,
+                          const std::function<Point<3>(double s, double t)> &mid_surface)
+  {
     // A box in (s, t, r), ids set on it, then mapped: the mid-surface plus (r - 1/2) thickness
     // along the unit normal (d/ds x d/dt: +z side for this parametrisation).
     GridGenerator::subdivided_hyper_rectangle(tria, {g.cells_across, g.cells_up, g.cells_through},
@@ -88,15 +94,15 @@ namespace valsalva::structure
               face->set_boundary_id(5);
           }
     GridTools::transform(
-      [&g](const Point<3> &q) {
+      [&](const Point<3> &q) {
         const double   h  = 1e-6;
         const double   s  = q[0], t = q[1];
-        const Tensor<1, 3> ds = (g.mid_surface(s + h, t) - g.mid_surface(s - h, t)) / (2 * h);
-        const Tensor<1, 3> dt = (g.mid_surface(s, std::min(t + h, 1.0)) - g.mid_surface(s, std::max(t - h, 0.0))) /
+        const Tensor<1, 3> ds = (mid_surface(s + h, t) - mid_surface(s - h, t)) / (2 * h);
+        const Tensor<1, 3> dt = (mid_surface(s, std::min(t + h, 1.0)) - mid_surface(s, std::max(t - h, 0.0))) /
                                 (std::min(t + h, 1.0) - std::max(t - h, 0.0));
         Tensor<1, 3> n = cross_product_3d(ds, dt);
         n /= n.norm();
-        return g.mid_surface(s, t) + (q[2] - 0.5) * g.thickness * n;
+        return mid_surface(s, t) + (q[2] - 0.5) * g.thickness * n;
       },
       tria);
   }

@@ -8,7 +8,8 @@
 //  - the wall (read back from wall.msh, as the simulator reads it): no inverted cell (a
 //    positive scaled Jacobian everywhere), the boundary ids 1-4, and its inner surface on the
 //    phantom's exact lumen surface to within a voxel (mean within a third of one) below the bend;
-//  - the leaflets close the orifice: projected open area below 1 % (must-show 3). The measure
+//  - the leaflets close the orifice: projected open area below 1 % (must-show 3), and none
+//    of their tetrahedra or of the hexahedra they are split from is inverted. The measure
 //    itself is checked on a valve whose leaflets' sectors are 50 instead of 59.7 degrees wide
 //    on each side (and nearly zero thickness): three wedges of 2 x 10 degrees stay open, 1/6 of
 //    a circular orifice (the phantom's narrowest section below the commissures is the circular
@@ -94,6 +95,10 @@ int main(int argc, char **argv)
   std::cerr << "wall to exact surface: mean " << r.wall_to_exact_mean << ", max " << r.wall_to_exact_max << std::endl;
 
   check_range("closed valve: projected open area fraction", r.closure.open_area_fraction, 0, 0.01);
+  out() << "leaflets: inverted tetrahedra " << r.leaflet_quality.inverted_cells << ", inverted hexahedra before the split "
+        << r.leaflet_hex_quality.inverted_cells << std::endl;
+  std::cerr << "leaflet quality: tetrahedra min " << r.leaflet_quality.min_volume_quality << " median "
+            << r.leaflet_quality.median_volume_quality << " slivers " << r.leaflet_quality.slivers << std::endl;
   {
     ModelParameters narrow             = phantom_model("narrow");
     narrow.leaflets.half_angle_degrees = 50;

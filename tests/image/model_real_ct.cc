@@ -7,6 +7,10 @@
 //  - the wall has no inverted cell (a positive minimum scaled Jacobian; must-show 3);
 //  - the leaflets close the orifice, projected open area below 1 % of it, and lie in the
 //    segmented lumen: no vertex more than half a voxel (0.075 cm) outside it (must-show 3);
+//  - the leaflet tetrahedra are all positive (no inverted cell in the reference state, which
+//    would turn its elastic forces around) and none is a sliver of volume quality below 1e-3
+//    (6 sqrt(2) V / l_rms^3, 1 regular): the mesh the 24-tetrahedra split of deal.II made had 4
+//    inverted cells and a sliver of 2.7e-4, the cell that inverted first in unstable runs;
 //  - in the root's frame, the inlet cut (boundary id 1 of wall.msh) is the plane z = -1 cm
 //    (1 cm below the annulus along the axis, as the model file asks);
 //  - every promised file is written: meshes (.msh, .vtu), the lumen surface (.stl), the
@@ -49,6 +53,12 @@ int main(int argc, char **argv)
   check_range("leaflets: deepest vertex outside the segmented lumen (cm)", r.closure.outside_depth, 0, 0.075);
   std::cerr << "leaflet vertices inside " << r.closure.inside_fraction << ", outside depth " << r.closure.outside_depth
             << ", open area " << r.closure.open_area_fraction << std::endl;
+  out() << "leaflets: inverted tetrahedra " << r.leaflet_quality.inverted_cells << ", inverted hexahedra before the split "
+        << r.leaflet_hex_quality.inverted_cells << std::endl;
+  check_range("leaflets: worst tetrahedron's volume quality", r.leaflet_quality.min_volume_quality, 1e-3, 1);
+  std::cerr << "leaflet quality: hexahedra min scaled Jacobian " << r.leaflet_hex_quality.min_scaled_jacobian
+            << ", tetrahedra min " << r.leaflet_quality.min_volume_quality << " median "
+            << r.leaflet_quality.median_volume_quality << " slivers " << r.leaflet_quality.slivers << std::endl;
   {
     dealii::Triangulation<3> wall;
     dealii::GridIn<3>        in(wall);

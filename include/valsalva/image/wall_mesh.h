@@ -6,6 +6,7 @@
  * 4 outer surface.
  */
 #include <valsalva/image/lumen_sections.h>
+#include <valsalva/image/mesh_quality.h>
 
 #include <deal.II/grid/tria.h>
 
@@ -20,15 +21,4 @@ namespace valsalva::image
   /// around @p sections (all with the same number of rays: one cell per ray around).
   void make_wall_mesh(dealii::Triangulation<3> &tria, const std::vector<LumenSection> &sections, const double thickness,
                       const unsigned int layers);
-
-  struct MeshQuality
-  {
-    double       min_scaled_jacobian = 1; ///< over every vertex of every cell: 1 a cube, <= 0 inverted
-    unsigned int inverted_cells      = 0;
-    dealii::Point<3> worst_cell_centre; ///< where the minimum is
-  };
-
-  /// The scaled Jacobian of each hexahedron at its eight vertices: det(e1, e2, e3) / (|e1| |e2| |e3|)
-  /// of the three edges leaving the vertex (as in Verdict / Cubit's quality metrics).
-  MeshQuality hexahedral_quality(const dealii::Triangulation<3> &tria);
 } // namespace valsalva::image

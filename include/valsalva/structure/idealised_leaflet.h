@@ -18,6 +18,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/grid/tria.h>
 
+#include <functional>
 #include <string>
 
 namespace valsalva::structure
@@ -44,4 +45,12 @@ namespace valsalva::structure
 
   /// Fills the empty @p tria with the leaflet (hexahedra, boundary ids as above).
   void make_idealised_leaflet(dealii::Triangulation<3> &tria, const IdealisedLeafletGeometry &geometry);
+
+  /// Fills the empty @p tria with a plate of the geometry's thickness and cells around any
+  /// @p mid_surface (s in [-1, 1], t in [0, 1], boundary ids as above): each vertex is the
+  /// mid-surface point plus its offset along the surface's unit normal, so the plate keeps its
+  /// thickness however the mid-surface is bent (moving the vertices of a finished plate by a
+  /// non-rigid map would not; see make_root_leaflets).
+  void make_leaflet_plate(dealii::Triangulation<3> &tria, const IdealisedLeafletGeometry &cells_and_thickness,
+                          const std::function<dealii::Point<3>(double s, double t)> &mid_surface);
 } // namespace valsalva::structure
