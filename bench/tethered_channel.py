@@ -6,8 +6,8 @@ no leak into the pockets behind the walls and no wall motion. Measured at the en
 flux_4 / inflow, the walls' largest velocity (slip) relative to U_max, their largest displacement
 (in Eulerian spacings), and the wall time with its split. Two studies:
   1. resolution x tether stiffness (IB_3, point density 2): h = 1/32, 1/64, 1/128 and kappa = 25,
-     100, 250 kPa/cm (250 is below IBAMR's limit 25 rho h / dt^2 = 312 kPa/cm at h = 1/128);
-  2. kernel x point density at h = 1/64, kappa = 100 kPa/cm (accuracy against cost).
+     100, 250 kPa/cm^2 (250 is below IBAMR's limit 25 rho h / dt^2 = 312 kPa/cm^2 at h = 1/128);
+  2. kernel x point density at h = 1/64, kappa = 100 kPa/cm^2 (accuracy against cost).
 Writes doc/tethered-channel.md and doc/accuracy-cost-channel.png. Two runs at a time.
 
     bench/tethered_channel.py [--reuse]   (from the repository root, after scripts/setup)
@@ -67,7 +67,7 @@ def main():
              for d in [1, 2] if not (kernel == "IB_3" and d == 2)]
     with ThreadPoolExecutor(max_workers=2) as pool:
         rows = list(pool.map(run, jobs))
-    header = ("| h | kappa (kPa/cm) | kernel | points per spacing | leak / inflow | wall slip / U_max | "
+    header = ("| h | kappa (kPa/cm^2) | kernel | points per spacing | leak / inflow | wall slip / U_max | "
               "wall displacement / h | flux balance | wall (s) | fluid | forces | spreading | interpolation | points+search |")
     def table(selected):
         out = [header, "|" + "---|" * 14]
@@ -87,7 +87,7 @@ def main():
             "conservation of the fluid solver). Machine of doc/performance.md, two runs at a time.", "",
             "## Resolution and tether stiffness (IB_3, 2 points per spacing)", ""]
     page += table(rows[:9])
-    page += ["", "## Kernel and point density (h = 1/64, kappa = 100 kPa/cm)", ""]
+    page += ["", "## Kernel and point density (h = 1/64, kappa = 100 kPa/cm^2)", ""]
     page += table([r for r in rows if r["h"] == "1/64" and r["kappa"] == 100])
     page += ["", "![leak against wall time](accuracy-cost-channel.png)", ""]
     (ROOT / "doc" / "tethered-channel.md").write_text("\n".join(page) + "\n")

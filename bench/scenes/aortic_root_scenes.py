@@ -157,21 +157,25 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 # from short runs at about 6200 core-hours and 4 days per cycle on 64 ranks, about 1 GB per rank.
 '''
 demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on the coarsest grid, from rest at
-# t = 0.05 s to 0.064 s (70 steps of 2e-4 s; 3 min 22 s on 2 ranks, doc/performance.md), the
+# t = 0.05 s to 0.085 s (175 steps of 2e-4 s; about 4.5 min on 2 ranks, doc/performance.md), the
 # whole pipeline (CT -> model -> coupled run -> ParaView files and a hemodynamics plot). The LV
 # pressure passes the aortic pressure at t = 0.057 s; the flow through the valve turns from
-# backward (down to -38 ml/s: at this grid the valve leaks) to forward (+44 ml/s at 0.064 s), and
-# the leaflets, pushed towards the ventricle, swing back (they move at most 0.5 mm). The Q2
-# node spacing of 3.4 mm gives the leaflets' IB_6 kernel a width of 2 cm, as wide as the root,
-# so this is no converged physics, and the valve does not seal or open as a valve does.
+# backward (down to -38 ml/s: at this grid the closed valve leaks) to forward (+215 ml/s at
+# 0.085 s), and the leaflets, first pushed towards the ventricle, open: their largest
+# displacement grows from 0.5 mm at 0.062 s to about 5 mm at 0.085 s. The Q2 node spacing of
+# 3.4 mm gives the leaflets' IB_6 kernel a width of 2 cm, as wide as the root, so this is no
+# converged physics: the closed valve does not seal at this grid.
 # Differences from prm/aortic_root.prm besides the grid and dt:
-# - the leaflets are coupled at their P2 nodes (Coupling points = nodes: 7277 points per
-#   leaflet instead of 67000 Gauss points, nodes up to 0.85 spacings apart): 3 steps take 14 s
-#   instead of 55 s with the same max fluid speed to 4 digits (doc/nodal-coupling.md). The wall
-#   keeps its Gauss points (its Q1 nodes are up to 1.3 spacings apart);
+# - the leaflets are coupled at their P2 nodes (Coupling points = nodes: 2125 points per
+#   leaflet, nodes up to 0.9 spacings apart; Gauss points cost 4 times as much on the earlier
+#   leaflets of 4608 cells, doc/nodal-coupling.md). The wall keeps its Gauss points (its Q1 nodes are up to 1.3
+#   spacings apart);
 # - the wall's c is 100 kPa, not 1000: with 1000 the explicit coupling is unstable at this grid
 #   and dt (the wall's energy grows exponentially from t = 0.056 s, and a stiffer tether brings
-#   that forward). With 100 it moves at most 0.09 mm (0.03 spacings), still nearly rigid.
+#   that forward). With 100 it moves at most 0.8 mm at 0.085 s, about what its tether gives
+#   under the root's pressure (P / (kappa t) = 1 mm at 120 mmHg). At dt = 3e-4 s the wall's
+#   energy grows 7 times faster than at 2e-4 by 0.089 s, at 4e-4 s the run stops at 0.091 s
+#   (a wall element inverts): 2e-4 s is the demo's step.
 # One Gauss point per P2 element (Minimum points = 1) inverts a leaflet element in the second
 # step: a one-point rule does not integrate the P2 shape functions (a vertex function is -1/8
 # at the centroid, its mean -1/20), so even a uniform fluid velocity gives the nodes
@@ -180,4 +184,4 @@ demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on
 open("prm/aortic_root.prm", "w").write(scene("output/aortic_root", "The paper's aortic root, fresh leaflets, 0.86 mm",
     16, 1, 2.5e-5, 0.8, 400, 20, full_header, 10000, 10000, 1000, 1))
 open("prm/aortic_root_demo.prm", "w").write(scene("output/aortic_root_demo", "Aortic root demo: coarse grid, early systole",
-    8, 0, 2e-4, 0.064, 10, 10, demo_header, 1000, 1000, 100, 0, start=0.05, leaflet_points="nodes"))
+    8, 0, 2e-4, 0.085, 25, 25, demo_header, 1000, 1000, 100, 0, start=0.05, leaflet_points="nodes"))

@@ -176,7 +176,7 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
 # freely to the aortic side of it (along the closed leaflet's downstream normal n, the way the
 # leaflet opens) and is pushed back along n, with stiffness kappa_s, when pushed to the other
 # side. Its Offset delta(X) = (X - X_closed(X)).n, linear in X for the swung mesh, puts the stop
-# in the closed position. kappa_s = {stop:g} kPa/cm holds a uniform 80 mmHg with {give_mm:.2f} mm of
+# in the closed position. kappa_s = {stop:g} kPa/cm^2 holds a uniform 80 mmHg with {give_mm:.2f} mm of
 # give and stays below the explicit coupling's limit 25 rho dx / dt^2.
 #
 # Flows are per cm of depth. The paper's 0D parameters are scaled by the effective depth

@@ -18,7 +18,7 @@ namespace valsalva::structure
                       "per load step in summary.json.");
     prm.enter_subsection("Tether");
     prm.declare_entry("Stiffness", "0", Patterns::Double(),
-                      "kappa of the tether force kappa (X - chi) per reference volume, kPa/cm "
+                      "kappa of the tether force kappa (X - chi) per reference volume, kPa/cm^2 "
                       "(0: no tether).");
     prm.declare_entry("Damping", "0", Patterns::Double(), "eta of the tether term -eta U, kPa s/cm.");
     prm.declare_entry("Boundary ids", "", Patterns::Anything(),
@@ -28,7 +28,7 @@ namespace valsalva::structure
     prm.leave_subsection();
     prm.enter_subsection("Stop");
     prm.declare_entry("Stiffness", "0", Patterns::Double(),
-                      "kappa_s of a one-sided tether, kPa/cm (0: none): a point that moves against "
+                      "kappa_s of a one-sided tether, kPa/cm^2 (0: none): a point that moves against "
                       "Direction past its reference position is pushed back by kappa_s max(0, -(chi - X).n) n "
                       "per reference volume; it moves freely along n. A 2D valve's stand-in for the "
                       "circumferential tension that carries a closed 3D leaflet's load: the leaflets are "

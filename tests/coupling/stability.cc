@@ -1,7 +1,7 @@
 // Hard cases of the explicit coupling stay stable, and the guard stops a run that is not.
 //  1. A stiff tether near the stability limit: the pressurized-ring scene's ring without
-//     prestretch, shifted by 0.02 cm and tethered with kappa = 100 kPa/cm at dt = 5e-4 s, i.e.
-//     0.63 of IBAMR's rule of thumb kappa_max = 25 rho dx / dt^2 = 160 kPa/cm (measured: 200 kPa/cm
+//     prestretch, shifted by 0.02 cm and tethered with kappa = 100 kPa/cm^2 at dt = 5e-4 s, i.e.
+//     0.63 of IBAMR's rule of thumb kappa_max = 25 rho dx / dt^2 = 160 kPa/cm^2 (measured: 200 kPa/cm^2
 //     grows unstably, 100 runs). It must run its 50 steps, never move more than half a spacing
 //     per step, and be pulled back (final displacement below the initial 0.02 cm).
 //  2. The same with dt three times larger: the guard must stop the run with a message that names
