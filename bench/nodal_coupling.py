@@ -27,6 +27,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
+sys.path.insert(0, str(ROOT / "bench"))
+from study_tools import flow_volumes  # noqa: E402
 
 VALSALVA = ROOT / "build" / "app" / "valsalva"
 WORK = ROOT / "output" / "bench_nodal_coupling"
@@ -79,8 +81,7 @@ def run_2d(job):
     rows = list(csv.DictReader(open(WORK / slug(tag) / "timeseries.csv")))
     t = [float(r["time"]) for r in rows]
     q = [EFFECTIVE_DEPTH * float(r["Q_in"]) for r in rows]
-    forward = sum(0.5 * (max(q[i], 0) + max(q[i - 1], 0)) * (t[i] - t[i - 1]) for i in range(1, len(t)))
-    backward = sum(0.5 * (max(-q[i], 0) + max(-q[i - 1], 0)) * (t[i] - t[i - 1]) for i in range(1, len(t)))
+    forward, backward = flow_volumes(t, q)
     row.update(forward=forward, backward=backward, peak_flow=max(q),
                displacement=max(float(r["leaflet-upper_max_displacement"]) for r in rows))
     return row

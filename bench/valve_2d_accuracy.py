@@ -23,6 +23,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 
+sys.path.insert(0, str(ROOT / "bench"))
+from study_tools import flow_volumes, plot_differences_against_time  # noqa: E402
+
 VALSALVA = ROOT / "build" / "app" / "valsalva"
 WORK = ROOT / "output" / "bench_valve_2d_accuracy"
 END = 0.3
@@ -55,8 +58,7 @@ def run(job):
     rows = list(csv.DictReader(open(WORK / tag / "timeseries.csv")))
     t = [float(r["time"]) for r in rows]
     q = [EFFECTIVE_DEPTH * float(r["Q_in"]) for r in rows]
-    forward = sum(0.5 * (max(q[i], 0) + max(q[i - 1], 0)) * (t[i] - t[i - 1]) for i in range(1, len(t)))
-    backward = sum(0.5 * (max(-q[i], 0) + max(-q[i - 1], 0)) * (t[i] - t[i - 1]) for i in range(1, len(t)))
+    forward, backward = flow_volumes(t, q)
     row.update(forward=forward, backward=backward, peak_flow=max(q),
                displacement=max(float(r["leaflet-upper_max_displacement"]) for r in rows),
                energy=max(float(r["leaflet-upper_elastic_energy"]) for r in rows))
@@ -94,31 +96,14 @@ def main():
                 cells.append(f"{r[key]:.3g}")
         lines.append(f"| {r['tag']} | {r['dofs']} | {r['wall']:.0f} | " + " | ".join(cells) + " |")
     lines += ["", "![error against wall time](accuracy-cost-valve-2d.png)", ""]
-    plot(rows, reference)
+    if reference["status"] == "completed":
+        done = [r for r in rows if r["status"] == "completed"]
+        plot_differences_against_time(done, reference, [("forward", "forward volume"), ("backward", "leak volume"),
+                                                        ("displacement", "leaflet displacement")],
+                                      lambda r: r["tag"], ROOT / "doc" / "accuracy-cost-valve-2d.png", "wall time (s)",
+                                      reference["tag"])
     (ROOT / "doc" / "accuracy-cost-valve-2d.md").write_text("\n".join(lines))
     print("\n".join(lines))
-
-
-def plot(rows, reference):
-    """Relative difference from the reference against wall time, per quantity."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    done = [r for r in rows if r["status"] == "completed" and r is not reference]
-    if reference["status"] == "completed":
-        for key, label in [("forward", "forward volume"), ("backward", "leak volume"), ("displacement", "leaflet displacement")]:
-            ax.loglog([r["wall"] for r in done], [abs(r[key] - reference[key]) / abs(reference[key]) + 1e-4 for r in done],
-                      "o", label=label)
-        for r in done:
-            ax.annotate(r["tag"], (r["wall"], abs(r["forward"] - reference["forward"]) / abs(reference["forward"]) + 1e-4),
-                        fontsize=7)
-    ax.set_xlabel("wall time (s)")
-    ax.set_ylabel(f"relative difference from {reference['tag']}")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3, which="both")
-    fig.tight_layout()
-    fig.savefig(ROOT / "doc" / "accuracy-cost-valve-2d.png", dpi=100)
 
 
 if __name__ == "__main__":
