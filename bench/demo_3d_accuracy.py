@@ -1,0 +1,116 @@
+#!/usr/bin/python3
+"""Accuracy against cost of the 3D aortic-root demo (prm/aortic_root_demo.prm) from t = 0.05 s
+to 0.075 s: the closed valve leaking under the diastolic load, the flow turning forward and the
+leaflets starting to open.
+
+The demo's scene at three fluid grids, n x n x 2n Q2 cells on the 5.5 x 5.5 x 11 cm box
+(n = 8 [the demo], 12, 16: the grids on which the inlet disc's boundary-id region, a
+1.375 cm square, is made of whole faces, so that the inlet is the same), everything else as shipped (leaflets at their nodes, wall at
+Gauss points), dt 2e-4, 1.25e-4 and 1e-4 s (the explicit coupling needs dt to shrink with the
+spacing), one run at a time on 2 ranks. For each: the backward volume
+(the leak while the valve is closed), the forward volume, the flow and the largest leaflet
+displacement at the end, the peak speed, the leaflets' largest node gap in Eulerian spacings
+(from the log) and the wall time. The finest grid is the reference. Writes
+doc/accuracy-cost-demo-3d.md and doc/accuracy-cost-demo-3d.png.
+
+    bench/demo_3d_accuracy.py [--reuse] [--grids 8,12,16]   (from the repository root, after
+                                                             scripts/run-demo built the model)
+n = 16 takes about 30 min on this machine's 2 cores.
+"""
+import csv
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench"))
+from study_tools import flow_volumes, plot_differences_against_time  # noqa: E402
+
+VALSALVA = ROOT / "build" / "app" / "valsalva"
+WORK = ROOT / "output" / "bench_demo_3d_accuracy"
+END = 0.075
+# Grid n -> time step: dt shrinks with the spacing (at dt = 2e-4 s the wall's energy grows
+# exponentially from t = 0.062 s at n = 12), keeping 0.075 s a whole number of steps.
+TIME_STEPS = {8: 2e-4, 12: 1.25e-4, 16: 1e-4}
+GRIDS = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
+MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def scene(n):
+    text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
+    text = text.replace("set Generator arguments = 8, 8, 16 :", f"set Generator arguments = {n}, {n}, {2 * n} :")
+    text = re.sub(r"set End time *=.*", f"set End time   = {END}", text)
+    text = re.sub(r"set Time step *=.*", f"set Time step  = {TIME_STEPS[n]}", text)
+    text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / f'n{n}'}", text)
+    return re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
+
+
+def run(n):
+    text = scene(n)
+    prm = WORK / f"n{n}.prm"
+    folder = WORK / f"n{n}"
+    summary_file = folder / "summary.json"
+    log_file = WORK / f"n{n}.log"
+    if not ("--reuse" in sys.argv and prm.exists() and prm.read_text() == text and summary_file.exists()):
+        prm.write_text(text)
+        with open(log_file, "w") as log:
+            subprocess.run(["mpirun", "-np", "2", str(VALSALVA), str(prm)], cwd=ROOT, env=MPI_ENV, stdout=log,
+                           stderr=subprocess.STDOUT)
+    summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
+    row = dict(n=n, status=summary["status"], wall=summary.get("wall_time", 0), dofs=summary.get("dofs", 0),
+               spacing=5.5 / n / 2, dt=TIME_STEPS[n])
+    if summary["status"] != "completed":
+        row["error"] = summary.get("error", "no summary").strip()[:200]
+        return row
+    gaps = [float(g) for g in re.findall(r"largest node gap ([0-9.]+) Eulerian", log_file.read_text())]
+    rows = list(csv.DictReader(open(folder / "timeseries.csv")))
+    t = [float(r["time"]) for r in rows]
+    q = [float(r["Q_in"]) for r in rows]
+    forward, backward = flow_volumes(t, q)
+    leaflets = [k for k in rows[0] if k.startswith("leaflet-") and k.endswith("_max_displacement")]
+    row.update(forward=forward, backward=backward, end_flow=q[-1], node_gap=max(gaps) if gaps else float("nan"),
+               displacement=max(float(rows[-1][k]) for k in leaflets),
+               peak_speed=max(float(r["max_velocity"]) for r in rows))
+    return row
+
+
+QUANTITIES = [("backward", "leak volume (ml)"), ("forward", "forward volume (ml)"), ("end_flow", f"flow at {END} s (ml/s)"),
+              ("displacement", f"leaflet displacement at {END} s (cm)"), ("peak_speed", "peak speed (cm/s)")]
+
+
+def main():
+    WORK.mkdir(parents=True, exist_ok=True)
+    rows = [run(n) for n in GRIDS]
+    completed = [r for r in rows if r["status"] == "completed"]
+    if not completed:
+        sys.exit("bench/demo_3d_accuracy.py: no run completed; see " + str(WORK) + "/n*.log")
+    reference = max(completed, key=lambda r: r["n"])
+    lines = ["# Accuracy against cost: the 3D aortic-root demo", "",
+             f"`bench/demo_3d_accuracy.py`: `prm/aortic_root_demo.prm` from t = 0.05 to {END} s on n x n x 2n Q2 cells, "
+             "dt 2e-4 s at n = 8, 1.25e-4 s at 12 and 1e-4 s at 16, leaflets at their nodes, 2 ranks, one run at a time on the machine of doc/performance.md, "
+             f"all in one invocation. Reference: n = {reference['n']}, the finest grid; differences from it in brackets.", "",
+             "| n | Q2 node spacing (cm) | dt (s) | DoFs | largest leaflet node gap (spacings) | wall time (s) | "
+             + " | ".join(label for _, label in QUANTITIES) + " |",
+             "|---|---|---|---|---|---|" + "---|" * len(QUANTITIES)]
+    for r in rows:
+        if r["status"] != "completed":
+            lines.append(f"| {r['n']} | {r['spacing']:.3f} | {r['dt']:g} | {r['dofs']} | | {r['wall']:.0f} | failed: {r.get('error', '')} |"
+                         + " |" * (len(QUANTITIES) - 1))
+            continue
+        cells = [f"{r[k]:.3g}" if r is reference else f"{r[k]:.3g} ({100 * (r[k] - reference[k]) / abs(reference[k]):+.0f} %)"
+                 for k, _ in QUANTITIES]
+        lines.append(f"| {r['n']} | {r['spacing']:.3f} | {r['dt']:g} | {r['dofs']} | {r['node_gap']:.2f} | {r['wall']:.0f} | "
+                     + " | ".join(cells) + " |")
+    lines += ["", "![difference from the finest grid against wall time](accuracy-cost-demo-3d.png)", ""]
+    plot_differences_against_time(completed, reference, QUANTITIES[:4], lambda r: f"n = {r['n']}",
+                                  ROOT / "doc" / "accuracy-cost-demo-3d.png", "wall time (s, 2 ranks)",
+                                  f"n = {reference['n']}", marker="o-")
+    (ROOT / "doc" / "accuracy-cost-demo-3d.md").write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
