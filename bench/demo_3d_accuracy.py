@@ -90,8 +90,9 @@ def main():
     reference = max(completed, key=lambda r: r["n"])
     lines = ["# Accuracy against cost: the 3D aortic-root demo", "",
              f"`bench/demo_3d_accuracy.py`: `prm/aortic_root_demo.prm` from t = 0.05 to {END} s on n x n x 2n Q2 cells, "
-             "dt 2e-4 s at n = 8, 1.25e-4 s at 12 and 1e-4 s at 16, leaflets at their nodes, 2 ranks, one run at a time on the machine of doc/performance.md, "
-             f"all in one invocation. Reference: n = {reference['n']}, the finest grid; differences from it in brackets.", "",
+             "dt 2e-4 s at n = 8, 1.25e-4 s at 12 and 1e-4 s at 16, leaflets at their nodes, 2 ranks, one run at a time on the machine of doc/performance.md"
+             + (" (--reuse: a run whose scene is unchanged is read from an earlier invocation)" if "--reuse" in sys.argv else
+                ", all in one invocation") + f". Reference: n = {reference['n']}, the finest grid; differences from it in brackets.", "",
              "| n | Q2 node spacing (cm) | dt (s) | DoFs | largest leaflet node gap (spacings) | wall time (s) | "
              + " | ".join(label for _, label in QUANTITIES) + " |",
              "|---|---|---|---|---|---|" + "---|" * len(QUANTITIES)]
