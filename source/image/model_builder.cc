@@ -93,15 +93,13 @@ namespace valsalva::image
       return {sum / n, worst};
     }
 
-    /// Keeps in @p r the worst leaflet's figures (the median of the first).
+    /// Keeps in @p r the figures of the worst leaflet so far.
     void keep_worst(ModelReport &r, const MeshQuality &hexes, const TetrahedralQuality &tets, const bool first)
     {
       if (first || hexes.min_scaled_jacobian < r.leaflet_hex_quality.min_scaled_jacobian)
         r.leaflet_hex_quality = hexes;
-      const double median = first ? tets.median_volume_quality : r.leaflet_quality.median_volume_quality;
       if (first || tets.min_volume_quality < r.leaflet_quality.min_volume_quality)
         r.leaflet_quality = tets;
-      r.leaflet_quality.median_volume_quality = median;
     }
 
     /// The numbers of summary.md for scripts (bench/).
@@ -300,13 +298,13 @@ namespace valsalva::image
         hexes.copy_triangulation(*leaflets.meshes[k]);
         to_output_frame(hexes);
         structure::split_into_kuhn_tetrahedra(hexes, tets);
-        keep_worst(report, hexahedral_quality(hexes), tetrahedral_quality(tets), k == 0);
-        AssertThrow(report.leaflet_hex_quality.inverted_cells == 0 && report.leaflet_quality.inverted_cells == 0,
-                    ExcSceneError(name + " has inverted cells (the worst at " +
-                                  Utilities::to_string(report.leaflet_quality.worst_cell_centre[0]) + ", " +
-                                  Utilities::to_string(report.leaflet_quality.worst_cell_centre[1]) + ", " +
-                                  Utilities::to_string(report.leaflet_quality.worst_cell_centre[2]) +
-                                  "): use fewer Leaflets/Cells or a thinner Leaflets/Thickness"));
+        const MeshQuality        hex_quality = hexahedral_quality(hexes);
+        const TetrahedralQuality tet_quality = tetrahedral_quality(tets);
+        AssertThrow(hex_quality.inverted_cells == 0 && tet_quality.inverted_cells == 0,
+                    ExcSceneError(name + " has " + std::to_string(hex_quality.inverted_cells) + " inverted hexahedra and " +
+                                  std::to_string(tet_quality.inverted_cells) +
+                                  " inverted tetrahedra: use fewer Leaflets/Cells or a thinner Leaflets/Thickness"));
+        keep_worst(report, hex_quality, tet_quality, k == 0);
         io::write_msh(tets, folder + name + ".msh");
         // Read back as the simulator does: a P2 part with the Poisson fibres.
         structure::PartDiscretisation d;

@@ -64,7 +64,7 @@ namespace valsalva::image
     unsigned int                         wall_cells = 0, wall_vertices = 0;
     unsigned int                         leaflet_cells = 0, leaflet_dofs = 0; ///< each leaflet, P2 tetrahedra
     MeshQuality                          leaflet_hex_quality; ///< the worst leaflet's hexahedra before the split
-    TetrahedralQuality                   leaflet_quality;     ///< the worst leaflet's tetrahedra (the median: leaflet 1)
+    TetrahedralQuality                   leaflet_quality;     ///< the tetrahedra of the leaflet with the worst one
     ClosureCheck                         closure;
     double                               wall_volume = 0, lumen_surface_area = 0;
     std::vector<std::pair<std::string, double>> stage_seconds;
