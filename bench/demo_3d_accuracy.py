@@ -6,8 +6,8 @@ leaflets starting to open.
 The demo's scene at three fluid grids, n x n x 2n Q2 cells on the 5.5 x 5.5 x 11 cm box
 (n = 8 [the demo], 12, 16: the grids on which the inlet disc's boundary-id region, a
 1.375 cm square, is made of whole faces, so that the inlet is the same), everything else as shipped (leaflets at their nodes, wall at
-Gauss points), dt 2e-4, 1.25e-4 and 1e-4 s (the explicit coupling needs dt to shrink with the
-spacing), one run at a time on 2 ranks. For each: the backward volume
+Gauss points), dt 2e-4, 1.25e-4 and 5e-5 s (the explicit coupling needs dt to shrink with the
+spacing, about as its square), one run at a time on 2 ranks. For each: the backward volume
 (the leak while the valve is closed), the forward volume, the flow and the largest leaflet
 displacement at the end, the peak speed, the leaflets' largest node gap in Eulerian spacings
 (from the log) and the wall time. The finest grid is the reference. Writes
@@ -15,7 +15,7 @@ doc/accuracy-cost-demo-3d.md and doc/accuracy-cost-demo-3d.png.
 
     bench/demo_3d_accuracy.py [--reuse] [--grids 8,12,16]   (from the repository root, after
                                                              scripts/run-demo built the model)
-n = 16 takes about 30 min on this machine's 2 cores.
+n = 16 takes about an hour on this machine's 2 cores.
 """
 import csv
 import json
@@ -34,7 +34,9 @@ WORK = ROOT / "output" / "bench_demo_3d_accuracy"
 END = 0.075
 # Grid n -> time step: dt shrinks with the spacing (at dt = 2e-4 s the wall's energy grows
 # exponentially from t = 0.062 s at n = 12), keeping 0.075 s a whole number of steps.
-TIME_STEPS = {8: 2e-4, 12: 1.25e-4, 16: 1e-4}
+# At n = 16, 1e-4 s was not stable either (the wall's energy doubled every ms from 0.062 s):
+# 5e-5 s follows the h^2 that 8 and 12 suggest (not run: about an hour here).
+TIME_STEPS = {8: 2e-4, 12: 1.25e-4, 16: 5e-5}
 GRIDS = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
@@ -90,7 +92,7 @@ def main():
     reference = max(completed, key=lambda r: r["n"])
     lines = ["# Accuracy against cost: the 3D aortic-root demo", "",
              f"`bench/demo_3d_accuracy.py`: `prm/aortic_root_demo.prm` from t = 0.05 to {END} s on n x n x 2n Q2 cells, "
-             "dt 2e-4 s at n = 8, 1.25e-4 s at 12 and 1e-4 s at 16, leaflets at their nodes, 2 ranks, one run at a time on the machine of doc/performance.md"
+             "dt 2e-4 s at n = 8, 1.25e-4 s at 12 and 5e-5 s at 16, leaflets at their nodes, 2 ranks, one run at a time on the machine of doc/performance.md"
              + (" (--reuse: a run whose scene is unchanged is read from an earlier invocation)" if "--reuse" in sys.argv else
                 ", all in one invocation") + f". Reference: n = {reference['n']}, the finest grid; differences from it in brackets.", "",
              "| n | Q2 node spacing (cm) | dt (s) | DoFs | largest leaflet node gap (spacings) | wall time (s) | "
