@@ -12,44 +12,13 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/numerics/rtree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace valsalva::coupling
 {
   using namespace dealii;
-
-  namespace
-  {
-    // The values of a product (or sum) of dim 1D factors of n entries at the n^dim points of a
-    // tensor grid, x running fastest as in QGauss; each axis expands the values in place
-    // (from the back, so that the entries still to be read stay untouched). No divisions in
-    // the loops: this is the coupling's innermost work.
-    template <int dim, typename Combine>
-    void tensor_expand(const std::array<std::array<double, 8>, dim> &factors, const unsigned int n, double *values,
-                       const Combine &combine)
-    {
-      for (unsigned int i = 0; i < n; ++i)
-        values[i] = factors[0][i];
-      unsigned int length = n;
-      for (unsigned int d = 1; d < dim; ++d, length *= n)
-        for (unsigned int j = n; j-- > 0;)
-          for (unsigned int i = length; i-- > 0;)
-            values[j * length + i] = combine(values[i], factors[d][j]);
-    }
-
-    template <int dim>
-    void tensor_product(const std::array<std::array<double, 8>, dim> &factors, const unsigned int n, double *values)
-    {
-      tensor_expand<dim>(factors, n, values, [](const double a, const double b) { return a * b; });
-    }
-
-    template <int dim>
-    void tensor_sum(const std::array<std::array<double, 8>, dim> &terms, const unsigned int n, double *values)
-    {
-      tensor_expand<dim>(terms, n, values, [](const double a, const double b) { return a + b; });
-    }
-  } // namespace
 
   void CouplingParameters::declare_parameters(ParameterHandler &prm)
   {
@@ -155,7 +124,7 @@ namespace valsalva::coupling
           if (!found.empty())
             {
               std::sort(found.begin(), found.end());
-              candidates_.push_back({cell, std::move(found), {}, {}, {}, {}, {}});
+              candidates_.push_back({cell, std::move(found), {}, {}, {}, {}, {}, {}, {}});
             }
         }
     if (parameters_.kernel != Kernel::variational)
@@ -221,25 +190,48 @@ namespace valsalva::coupling
   }
 
   template <int dim>
-  bool ImmersedCoupling<dim>::axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors) const
+  bool ImmersedCoupling<dim>::axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors)
   {
     const Point<dim>  &X = all_positions_[l];
     const unsigned int n = c.axis_coordinates[0].size();
     Assert(n <= 8, ExcInternalError());
     for (unsigned int d = 0; d < dim; ++d)
       {
-        bool any = false;
+        const auto &x = c.axis_coordinates[d];
         for (unsigned int i = 0; i < n; ++i)
+          factors.s[d][i] = (x[i] - X[d]) / spacing_;
+        // Neighbouring cells share their quadrature lines: a point meets the same line of
+        // x_i in every cell of a row, so the kernel is evaluated once per point and line.
+        const unsigned int n_slots = line_cache_.size() / line_cache_next_.size();
+        LineSlot          *slots   = &line_cache_[(l * dim + d) * n_slots];
+        LineSlot          *slot    = std::find_if(slots, slots + n_slots, [&](const LineSlot &s) {
+          return s.first == x[0] && s.last == x[n - 1];
+        });
+        if (slot == slots + n_slots)
           {
-            const double s   = (c.axis_coordinates[d][i] - X[d]) / spacing_;
-            factors.s[d][i] = s;
-            factors.f[d][i] = phi(parameters_.kernel, s) / spacing_ * c.axis_weights[d][i];
-            any             = any || factors.f[d][i] != 0;
+            slot        = slots + line_cache_next_[l * dim + d]++ % n_slots;
+            slot->first = x[0];
+            slot->last  = x[n - 1];
+            slot->any   = false;
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                slot->f[i] = phi(parameters_.kernel, factors.s[d][i]) / spacing_ * c.axis_weights[d][i];
+                slot->any  = slot->any || slot->f[i] != 0;
+              }
           }
-        if (!any)
+        if (!slot->any)
           return false;
+        factors.f[d] = slot->f;
       }
     return true;
+  }
+
+  template <int dim>
+  unsigned int ImmersedCoupling<dim>::n_line_slots() const
+  {
+    // A reach of r spacings spans 2 r / degree cells, and meets one more where it is not aligned.
+    const double reach = half_support(parameters_.kernel) + parameters_.search_margin;
+    return static_cast<unsigned int>(2 * reach / fluid_dofs_.get_fe().base_element(0).degree) + 2;
   }
 
   template <int dim>
@@ -257,35 +249,66 @@ namespace valsalva::coupling
   }
 
   template <int dim>
-  bool ImmersedCoupling<dim>::corrected_weights(const CellCandidates &c, const FEValues<dim> &values,
-                                                const unsigned int l, std::vector<double> &W) const
+  bool ImmersedCoupling<dim>::curved_cell_weights(const FEValues<dim> &values, const unsigned int l,
+                                                  std::vector<double> &W) const
   {
-    const unsigned int n_q = values.n_quadrature_points;
-    if (c.axis_coordinates[0].empty())
-      {
-        if (!kernel_values(values, l, W))
-          return false;
-        for (unsigned int q = 0; q < n_q; ++q)
-          if (W[q] != 0)
-            W[q] *= correction(l, values.quadrature_point(q) - all_positions_[l]);
-        return true;
-      }
-    // A box: the correction a + b . s is a sum of 1D terms b_d s_d, the kernel a product.
-    AxisFactors factors;
-    if (!axis_factors(c, l, factors))
+    if (!kernel_values(values, l, W))
       return false;
-    const unsigned int n = c.axis_coordinates[0].size();
-    W.resize(n_q);
-    tensor_product<dim>(factors.f, n, W.data());
-    std::array<std::array<double, 8>, dim> terms; // b_d s_d, with a in the first axis
+    for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
+      if (W[q] != 0)
+        W[q] *= correction(l, values.quadrature_point(q) - all_positions_[l]);
+    return true;
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::box_cell_weights(const CellCandidates &c, const unsigned int k,
+                                               std::vector<double> &W) const
+  {
+    // W at quadrature point (i, j, k) = f_x(i) f_y(j) f_z(k) (t_x(i) + t_y(j) + t_z(k)): the
+    // kernel is the product of the cached 1D factors f, the correction a + b . s the sum of 1D
+    // terms t_d = b_d s_d (a in the first axis). x runs fastest, as in QGauss.
+    const unsigned int l      = c.reached[k];
+    const unsigned int n      = c.axis_coordinates[0].size();
+    const double      *f      = &c.reached_factors[k * dim * n];
+    const double       a      = correction_a_[l];
+    const auto        &b      = correction_b_[l];
+    const auto        &X      = all_positions_[l];
+    const double       scale  = 1 / spacing_;
+    std::array<std::array<double, 8>, dim> t;
     for (unsigned int d = 0; d < dim; ++d)
       for (unsigned int i = 0; i < n; ++i)
-        terms[d][i] = (d == 0 ? correction_a_[l] : 0.0) + correction_b_[l][d] * factors.s[d][i];
-    std::array<double, 512> linear;
-    tensor_sum<dim>(terms, n, linear.data());
-    for (unsigned int q = 0; q < n_q; ++q)
-      W[q] *= linear[q];
-    return true;
+        t[d][i] = (d == 0 ? a : 0.0) + b[d] * (c.axis_coordinates[d][i] - X[d]) * scale;
+    W.resize(Utilities::fixed_power<dim>(n));
+    double *w = W.data();
+    if constexpr (dim == 2)
+      for (unsigned int j = 0; j < n; ++j)
+        for (unsigned int i = 0; i < n; ++i)
+          *w++ = f[i] * f[n + j] * (t[0][i] + t[1][j]);
+    else
+      for (unsigned int kz = 0; kz < n; ++kz)
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            const double f_yz = f[n + j] * f[2 * n + kz], t_yz = t[1][j] + t[2][kz];
+            for (unsigned int i = 0; i < n; ++i)
+              *w++ = f[i] * f_yz * (t[0][i] + t_yz);
+          }
+  }
+
+  template <int dim>
+  template <typename Visit>
+  void ImmersedCoupling<dim>::for_each_weighted_point(const CellCandidates &c, const FEValues<dim> &values,
+                                                      std::vector<double> &W, const Visit &visit) const
+  {
+    if (is_box(c))
+      for (unsigned int k = 0; k < c.reached.size(); ++k)
+        {
+          box_cell_weights(c, k, W);
+          visit(c.reached[k], W);
+        }
+    else
+      for (const unsigned int l : c.points)
+        if (curved_cell_weights(values, l, W))
+          visit(l, W);
   }
 
   template <int dim>
@@ -367,15 +390,24 @@ namespace valsalva::coupling
                                   update_quadrature_points | update_JxW_values);
     std::vector<double> K;
     AxisFactors         factors;
-    for (const auto &c : candidates_)
+    line_cache_.assign(n * dim * n_line_slots(), LineSlot());
+    line_cache_next_.assign(n * dim, 0);
+    for (auto &c : candidates_)
       {
-        if (!c.axis_coordinates[0].empty())
+        if (is_box(c))
           {
             // A box: each moment is a product of 1D sums, sum_q K y^a = prod_d sum_i f_di s_di^a_d.
+            const unsigned int n_axis = c.axis_coordinates[0].size();
+            c.reached.clear();
+            c.reached_factors.clear();
             for (const unsigned int l : c.points)
               {
                 if (!axis_factors(c, l, factors))
                   continue;
+                c.reached.push_back(l);
+                for (unsigned int d = 0; d < dim; ++d)
+                  c.reached_factors.insert(c.reached_factors.end(), factors.f[d].begin(),
+                                           factors.f[d].begin() + n_axis);
                 std::array<std::array<double, 3>, dim> sums{}; // sum_i f s^k, k = 0, 1, 2
                 for (unsigned int d = 0; d < dim; ++d)
                   for (unsigned int i = 0; i < c.axis_coordinates[d].size(); ++i)
@@ -434,6 +466,8 @@ namespace valsalva::coupling
             }
           }
       }
+    std::vector<LineSlot>().swap(line_cache_); // the line cache serves one call: free it
+    std::vector<unsigned int>().swap(line_cache_next_);
     Utilities::MPI::sum(moments, comm_, moments);
     correction_a_.assign(n, 0.0);
     correction_b_.assign(n, Tensor<1, dim>());
@@ -477,10 +511,13 @@ namespace valsalva::coupling
 
     const auto                          &fe = fluid_dofs_.get_fe();
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell()), velocity_dofs;
-    std::vector<unsigned int>            velocity_shapes;
+    std::vector<unsigned int>            velocity_shapes, velocity_components;
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
       if (fe.system_to_component_index(i).first < dim)
-        velocity_shapes.push_back(i);
+        {
+          velocity_shapes.push_back(i);
+          velocity_components.push_back(fe.system_to_component_index(i).first);
+        }
     Vector<double>                   cell_rhs(velocity_shapes.size());
     const FEValuesExtractors::Vector velocity(0);
 
@@ -514,23 +551,28 @@ namespace valsalva::coupling
         std::vector<double>         K;
         for (const auto &c : candidates_)
           {
+            if (is_box(c) && c.reached.empty())
+              continue;
             values.reinit(c.cell);
             std::fill(g.begin(), g.end(), Tensor<1, dim>());
             bool touched = false;
-            for (const unsigned int l : c.points)
-              {
-                if (!corrected_weights(c, values, l, K))
-                  continue;
-                for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  g[q] += K[q] * all_F[l];
-                touched = true;
-              }
+            for_each_weighted_point(c, values, K, [&](const unsigned int l, const std::vector<double> &W) {
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                g[q] += W[q] * all_F[l];
+              touched = true;
+            });
             if (!touched)
               continue;
+            // Taylor-Hood is primitive: each velocity shape function has one nonzero component.
             cell_rhs = 0;
-            for (unsigned int q = 0; q < quadrature.size(); ++q)
-              for (unsigned int k = 0; k < velocity_shapes.size(); ++k)
-                cell_rhs(k) += values[velocity].value(velocity_shapes[k], q) * g[q];
+            for (unsigned int k = 0; k < velocity_shapes.size(); ++k)
+              {
+                const unsigned int component = velocity_components[k];
+                double             sum       = 0;
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  sum += values.shape_value(velocity_shapes[k], q) * g[q][component];
+                cell_rhs(k) = sum;
+              }
             add_cell(c.cell);
           }
       }
@@ -567,21 +609,22 @@ namespace valsalva::coupling
         std::vector<double> K;
         for (const auto &c : candidates_)
           {
+            if (is_box(c) && c.reached.empty())
+              continue;
             values.reinit(c.cell);
             bool evaluated = false; // the velocity is evaluated only on cells that a kernel reaches
-            for (const unsigned int l : c.points)
-              {
-                if (!corrected_weights(c, values, l, K))
-                  continue;
-                if (!evaluated)
-                  {
-                    values[velocity].get_function_values(solution, u);
-                    evaluated = true;
-                  }
-                for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  for (unsigned int d = 0; d < dim; ++d)
-                    sums[l * dim + d] += K[q] * u[q][d];
-              }
+            for_each_weighted_point(c, values, K, [&](const unsigned int l, const std::vector<double> &W) {
+              if (!evaluated)
+                {
+                  values[velocity].get_function_values(solution, u);
+                  evaluated = true;
+                }
+              Tensor<1, dim> sum;
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                sum += W[q] * u[q];
+              for (unsigned int d = 0; d < dim; ++d)
+                sums[l * dim + d] += sum[d];
+            });
           }
       }
     Utilities::MPI::sum(sums, comm_, sums);

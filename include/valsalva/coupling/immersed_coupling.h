@@ -34,6 +34,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <array>
+#include <limits>
 #include <map>
 #include <memory>
 #include <vector>
@@ -111,6 +112,11 @@ namespace valsalva::coupling
       /// The kernel, its moments and the weights then factor into dim 1D products.
       std::array<std::vector<double>, dim> axis_coordinates;
       std::array<std::vector<double>, dim> axis_weights;
+      /// Box cells: the points whose kernel reaches a quadrature point of the cell, and their
+      /// kernel factors f[d][i] (dim x n per point), kept from compute_weights() so that
+      /// spreading and interpolation at the same positions do not evaluate the kernel again.
+      std::vector<unsigned int> reached;
+      std::vector<double>       reached_factors;
     };
 
     /// A point's kernel on a box cell, axis by axis: f[d][i] = phi(s) / h times the 1D weight
@@ -120,21 +126,38 @@ namespace valsalva::coupling
       std::array<std::array<double, 8>, dim> f, s;
     };
 
+    static bool is_box(const CellCandidates &c) { return !c.axis_coordinates[0].empty(); }
     void search();
     /// Kernels: the moment corrections of every point; variational: which points each cell holds.
     void compute_weights();
     /// Finds the axis coordinates of the box cells among the candidates.
     void find_box_cells();
     /// The axis factors of point @p l on the box cell @p c; false if the kernel misses the cell.
-    bool axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors) const;
+    bool axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors);
+
+    /// A point's 1D kernel factors on one quadrature line (x_0 .. x_n-1) of box cells.
+    struct LineSlot
+    {
+      double                first = std::numeric_limits<double>::quiet_NaN(), last = first;
+      bool                  any   = false;
+      std::array<double, 8> f{};
+    };
+    /// Lines kept per point and axis: as many as cells a candidate's reach meets along an axis.
+    unsigned int n_line_slots() const;
     /// delta(x_q - X_l) JxW_q at the quadrature points of a candidate cell that is not a box
     /// (@p values reinit on it) into @p K; false if all are zero (the point's kernel does not
     /// reach the cell). Box cells take the axis factors instead.
     bool kernel_values(const dealii::FEValues<dim> &values, const unsigned int l, std::vector<double> &K) const;
     /// The same times the moment correction: the weights K_lq (a_l + b_l . y_q / h) that both
     /// spreading and interpolation use.
-    bool corrected_weights(const CellCandidates &c, const dealii::FEValues<dim> &values, const unsigned int l,
-                           std::vector<double> &W) const;
+    bool curved_cell_weights(const dealii::FEValues<dim> &values, const unsigned int l, std::vector<double> &W) const;
+    /// The same weights on a box cell for its @p k-th reached point, from the cached factors.
+    void box_cell_weights(const CellCandidates &c, const unsigned int k, std::vector<double> &W) const;
+    /// Calls visit(l, W) for every point l whose kernel reaches cell @p c, with its weights W
+    /// (@p values reinit on the cell; box cells do not need it).
+    template <typename Visit>
+    void for_each_weighted_point(const CellCandidates &c, const dealii::FEValues<dim> &values, std::vector<double> &W,
+                                 const Visit &visit) const;
     /// The moment correction a_l + b_l . y / h of point @p l at offset @p y.
     double correction(const unsigned int l, const dealii::Tensor<1, dim> &y) const
     {
@@ -160,6 +183,8 @@ namespace valsalva::coupling
     bool                            search_valid_ = false;
     unsigned int                    n_searches_   = 0;
     /// Kernels: a_l and b_l of the linear moment correction; variational: 1 / (cells holding l).
+    std::vector<LineSlot>               line_cache_;      ///< n_line_slots() per point and axis, in compute_weights()
+    std::vector<unsigned int>           line_cache_next_; ///< the slot to replace next
     std::vector<double>                 correction_a_;
     std::vector<dealii::Tensor<1, dim>> correction_b_;
   };
