@@ -87,16 +87,13 @@ namespace valsalva::coupling
   {
     const bool rules_changed = points_.update(d, spacing_);
     const auto gathered      = Utilities::MPI::all_gather(comm_, points_.positions());
-    const auto gathered_w    = Utilities::MPI::all_gather(comm_, points_.weights());
     all_positions_.clear();
-    all_weights_.clear();
     const unsigned int rank = Utilities::MPI::this_mpi_process(comm_);
     for (unsigned int r = 0; r < gathered.size(); ++r)
       {
         if (r == rank)
           first_local_ = all_positions_.size();
         all_positions_.insert(all_positions_.end(), gathered[r].begin(), gathered[r].end());
-        all_weights_.insert(all_weights_.end(), gathered_w[r].begin(), gathered_w[r].end());
       }
 
     bool redo = rules_changed || !search_valid_ || searched_positions_.size() != all_positions_.size();
@@ -127,6 +124,17 @@ namespace valsalva::coupling
               candidates_.push_back({cell, std::move(found), {}, {}, {}, {}, {}, {}, {}});
             }
         }
+    // From here on a candidate's points are numbered among the points this rank touches.
+    touched_.clear();
+    for (const auto &c : candidates_)
+      touched_.insert(touched_.end(), c.points.begin(), c.points.end());
+    std::sort(touched_.begin(), touched_.end());
+    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+    for (auto &c : candidates_)
+      for (auto &l : c.points)
+        l = std::lower_bound(touched_.begin(), touched_.end(), l) - touched_.begin();
+    exchange_.reinit(all_positions_.size(), first_local_, points_.n_points(), touched_,
+                     {1, dim, 1 + dim, 1 + dim + dim * dim}, comm_);
     if (parameters_.kernel != Kernel::variational)
       find_box_cells();
     searched_positions_ = all_positions_;
@@ -192,7 +200,7 @@ namespace valsalva::coupling
   template <int dim>
   bool ImmersedCoupling<dim>::axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors)
   {
-    const Point<dim>  &X = all_positions_[l];
+    const Point<dim>  &X = position(l);
     const unsigned int n = c.axis_coordinates[0].size();
     Assert(n <= 8, ExcInternalError());
     for (unsigned int d = 0; d < dim; ++d)
@@ -242,7 +250,7 @@ namespace valsalva::coupling
     bool any = false;
     for (unsigned int q = 0; q < n_q; ++q)
       {
-        K[q] = delta<dim>(parameters_.kernel, values.quadrature_point(q) - all_positions_[l], spacing_) * values.JxW(q);
+        K[q] = delta<dim>(parameters_.kernel, values.quadrature_point(q) - position(l), spacing_) * values.JxW(q);
         any  = any || K[q] != 0;
       }
     return any;
@@ -256,7 +264,7 @@ namespace valsalva::coupling
       return false;
     for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
       if (W[q] != 0)
-        W[q] *= correction(l, values.quadrature_point(q) - all_positions_[l]);
+        W[q] *= correction(l, values.quadrature_point(q) - position(l));
     return true;
   }
 
@@ -272,7 +280,7 @@ namespace valsalva::coupling
     const double      *f      = &c.reached_factors[k * dim * n];
     const double       a      = correction_a_[l];
     const auto        &b      = correction_b_[l];
-    const auto        &X      = all_positions_[l];
+    const auto        &X      = position(l);
     const double       scale  = 1 / spacing_;
     std::array<std::array<double, 8>, dim> t;
     for (unsigned int d = 0; d < dim; ++d)
@@ -314,14 +322,7 @@ namespace valsalva::coupling
   template <int dim>
   void ImmersedCoupling<dim>::compute_weights()
   {
-    const unsigned int n = all_positions_.size();
-    auto               outside_message = [&](const unsigned int l) {
-      std::ostringstream s;
-      s << "Part " << part_.name() << ": the Lagrangian point " << all_positions_[l]
-        << " is outside the fluid domain (no fluid cell within the reach of the coupling kernel "
-        << kernel_name(parameters_.kernel) << "). Keep the parts inside the fluid mesh, away from its boundary.";
-      return s.str();
-    };
+    const unsigned int n = touched_.size();
     if (parameters_.kernel == Kernel::variational)
       {
         // Each point is held by the cells that contain it; a point that has drifted just outside
@@ -341,7 +342,7 @@ namespace valsalva::coupling
                     continue;
                   try
                     {
-                      const Point<dim> unit = fluid_mapping_.transform_real_to_unit_cell(c.cell, all_positions_[l]);
+                      const Point<dim> unit = fluid_mapping_.transform_real_to_unit_cell(c.cell, position(l));
                       if (c.cell->reference_cell().contains_point(unit, tolerance))
                         {
                           c.unit_points[k] = unit;
@@ -355,12 +356,18 @@ namespace valsalva::coupling
         };
         std::vector<double> holders(n, 0.0), near_holders(n, 0.0);
         claim(1e-10, holders, nullptr);
-        Utilities::MPI::sum(holders, comm_, holders);
-        claim(parameters_.search_margin, near_holders, &holders);
-        Utilities::MPI::sum(near_holders, comm_, near_holders);
-        for (unsigned int l = 0; l < n; ++l)
-          if (holders[l] == 0)
-            holders[l] = near_holders[l];
+        std::vector<double> owned_holders = exchange_.sum_at_owners(holders, 1);
+        claim(parameters_.search_margin, near_holders, &(holders = exchange_.send_to_touching(owned_holders, 1)));
+        const std::vector<double> owned_near = exchange_.sum_at_owners(near_holders, 1);
+        for (unsigned int k = 0; k < owned_holders.size(); ++k)
+          if (owned_holders[k] == 0)
+            owned_holders[k] = owned_near[k];
+        check_every_point_reached(owned_holders, 1);
+        // a point on a face is shared by its cells
+        for (auto &h : owned_holders)
+          h = 1.0 / h;
+        correction_a_ = exchange_.send_to_touching(owned_holders, 1);
+        correction_b_.assign(n, Tensor<1, dim>());
         for (auto &c : candidates_)
           {
             c.held.clear();
@@ -371,13 +378,6 @@ namespace valsalva::coupling
                   c.held.push_back(c.points[k]);
                   c.held_unit_points.push_back(c.unit_points[k]);
                 }
-          }
-        correction_a_.assign(n, 0.0);
-        correction_b_.assign(n, Tensor<1, dim>());
-        for (unsigned int l = 0; l < n; ++l)
-          {
-            AssertThrow(holders[l] > 0, ExcSceneError(outside_message(l)));
-            correction_a_[l] = 1.0 / holders[l]; // a point on a face is shared by its cells
           }
         return;
       }
@@ -453,7 +453,7 @@ namespace valsalva::coupling
               const double k = K[q];
               if (k == 0)
                 continue;
-              const Tensor<1, dim> y = fe_values.quadrature_point(q) - all_positions_[l];
+              const Tensor<1, dim> y = fe_values.quadrature_point(q) - position(l);
               const Tensor<1, dim> s = y / spacing_;
               double              *m = &moments[l * width];
               m[0] += k;
@@ -468,14 +468,16 @@ namespace valsalva::coupling
       }
     std::vector<LineSlot>().swap(line_cache_); // the line cache serves one call: free it
     std::vector<unsigned int>().swap(line_cache_next_);
-    Utilities::MPI::sum(moments, comm_, moments);
-    correction_a_.assign(n, 0.0);
-    correction_b_.assign(n, Tensor<1, dim>());
-    FullMatrix<double> A(dim + 1, dim + 1), A_inverse(dim + 1, dim + 1);
-    for (unsigned int l = 0; l < n; ++l)
+    // The owners solve for their points' corrections and send them to the ranks touching them.
+    const std::vector<double> owned_moments = exchange_.sum_at_owners(moments, width);
+    check_every_point_reached(owned_moments, width);
+    const unsigned int  n_owned = exchange_.n_owned();
+    std::vector<double> owned_corrections(n_owned * (1 + dim));
+    FullMatrix<double>  A(dim + 1, dim + 1), A_inverse(dim + 1, dim + 1);
+    for (unsigned int k = 0; k < n_owned; ++k)
       {
-        const double *m = &moments[l * width];
-        AssertThrow(m[0] > 0, ExcSceneError(outside_message(l)));
+        const double *m = &owned_moments[k * width];
+        double       *r = &owned_corrections[k * (1 + dim)];
         // Solve [M0 M1^T; M1 M2] (a, b) = (1, 0).
         A(0, 0) = m[0];
         for (unsigned int i = 0; i < dim; ++i)
@@ -488,12 +490,40 @@ namespace valsalva::coupling
         if (std::abs(A.determinant()) > 1e-10 * scale)
           {
             A_inverse.invert(A);
-            correction_a_[l] = A_inverse(0, 0);
-            for (unsigned int i = 0; i < dim; ++i)
-              correction_b_[l][i] = A_inverse(1 + i, 0);
+            for (unsigned int i = 0; i < 1 + dim; ++i)
+              r[i] = A_inverse(i, 0);
           }
         else
-          correction_a_[l] = 1.0 / m[0]; // too few fluid points for the linear correction
+          r[0] = 1.0 / m[0]; // too few fluid points for the linear correction
+      }
+    const std::vector<double> corrections = exchange_.send_to_touching(owned_corrections, 1 + dim);
+    correction_a_.resize(n);
+    correction_b_.resize(n);
+    for (unsigned int l = 0; l < n; ++l)
+      {
+        correction_a_[l] = corrections[l * (1 + dim)];
+        for (unsigned int i = 0; i < dim; ++i)
+          correction_b_[l][i] = corrections[l * (1 + dim) + 1 + i];
+      }
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::check_every_point_reached(const std::vector<double> &owned_values,
+                                                        const unsigned int         width) const
+  {
+    // Every rank stops with the same message: the first point (over all ranks) no fluid cell reached.
+    unsigned int first = all_positions_.size();
+    for (unsigned int k = 0; k < exchange_.n_owned() && first == all_positions_.size(); ++k)
+      if (!(owned_values[k * width] > 0))
+        first = first_local_ + k;
+    first = Utilities::MPI::min(first, comm_);
+    if (first < all_positions_.size())
+      {
+        std::ostringstream s;
+        s << "Part " << part_.name() << ": the Lagrangian point " << all_positions_[first]
+          << " is outside the fluid domain (no fluid cell within the reach of the coupling kernel "
+          << kernel_name(parameters_.kernel) << "). Keep the parts inside the fluid mesh, away from its boundary.";
+        AssertThrow(false, ExcSceneError(s.str()));
       }
   }
 
@@ -502,12 +532,16 @@ namespace valsalva::coupling
                                                   TrilinosWrappers::MPI::Vector     &rhs) const
   {
     AssertDimension(F.size(), points_.n_points());
-    std::vector<Tensor<1, dim>> weighted(F.size());
+    // The weighted point forces, from their owners to the ranks whose cells they touch.
+    std::vector<double> weighted(F.size() * dim);
     for (unsigned int k = 0; k < F.size(); ++k)
-      weighted[k] = F[k] * points_.weights()[k];
-    std::vector<Tensor<1, dim>> all_F;
-    for (const auto &part : Utilities::MPI::all_gather(comm_, weighted))
-      all_F.insert(all_F.end(), part.begin(), part.end());
+      for (unsigned int d = 0; d < dim; ++d)
+        weighted[k * dim + d] = F[k][d] * points_.weights()[k];
+    const std::vector<double>   touched_F = exchange_.send_to_touching(weighted, dim);
+    std::vector<Tensor<1, dim>> all_F(touched_.size());
+    for (unsigned int l = 0; l < all_F.size(); ++l)
+      for (unsigned int d = 0; d < dim; ++d)
+        all_F[l][d] = touched_F[l * dim + d];
 
     const auto                          &fe = fluid_dofs_.get_fe();
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell()), velocity_dofs;
@@ -585,7 +619,7 @@ namespace valsalva::coupling
   {
     const auto                      &fe = fluid_dofs_.get_fe();
     const FEValuesExtractors::Vector velocity(0);
-    std::vector<double>              sums(all_positions_.size() * dim, 0.0);
+    std::vector<double>              sums(touched_.size() * dim, 0.0);
     std::vector<Tensor<1, dim>>      u;
     if (parameters_.kernel == Kernel::variational)
       for (const auto &c : candidates_)
@@ -627,11 +661,11 @@ namespace valsalva::coupling
             });
           }
       }
-    Utilities::MPI::sum(sums, comm_, sums);
+    const std::vector<double>   owned = exchange_.sum_at_owners(sums, dim);
     std::vector<Tensor<1, dim>> result(points_.n_points());
     for (unsigned int k = 0; k < result.size(); ++k)
       for (unsigned int d = 0; d < dim; ++d)
-        result[k][d] = sums[(first_local_ + k) * dim + d];
+        result[k][d] = owned[k * dim + d];
     return result;
   }
 

@@ -16,12 +16,15 @@
  *    is cut by a wall), so total force and torque are kept by spreading and constant and linear
  *    velocities are reproduced by interpolation.
  *
- * Distributed: the part's points are gathered on every rank; each rank works on its own fluid
- * cells and the partial point values are summed over ranks. The point-to-cell search keeps a
- * margin and is redone only when a point moved more than that margin since the last search.
+ * Distributed: the part's point positions are gathered on every rank (for the search); each
+ * rank works on its own fluid cells and the points they touch. The partial point values are
+ * summed at each point's owner and sent back only to the ranks that touch it (PointExchange).
+ * The point-to-cell search keeps a margin and is redone only when a point moved more than that
+ * margin since the last search.
  */
 #include <valsalva/coupling/delta_kernels.h>
 #include <valsalva/coupling/lagrangian_points.h>
+#include <valsalva/coupling/point_exchange.h>
 #include <valsalva/structure/part.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -128,6 +131,11 @@ namespace valsalva::coupling
 
     static bool is_box(const CellCandidates &c) { return !c.axis_coordinates[0].empty(); }
     void search();
+    /// The position of the @p l-th touched point.
+    const dealii::Point<dim> &position(const unsigned int l) const { return all_positions_[touched_[l]]; }
+    /// Stops every rank if an owned point has no fluid cell within its kernel's reach
+    /// (@p owned_values: @p width per owned point, the first its zeroth moment or holder count).
+    void check_every_point_reached(const std::vector<double> &owned_values, const unsigned int width) const;
     /// Kernels: the moment corrections of every point; variational: which points each cell holds.
     void compute_weights();
     /// Finds the axis coordinates of the box cells among the candidates.
@@ -176,10 +184,13 @@ namespace valsalva::coupling
     double                                   spacing_ = 0;
 
     std::vector<dealii::Point<dim>> all_positions_;  ///< every rank's points, rank by rank
-    std::vector<double>             all_weights_;
     unsigned int                    first_local_ = 0; ///< this rank's first point in all_positions_
     std::vector<dealii::Point<dim>> searched_positions_;
     std::vector<CellCandidates>     candidates_;
+    /// The points this rank's candidate cells touch (global indices, sorted): the candidates'
+    /// point numbers, the corrections and the partial sums are numbered among these.
+    std::vector<unsigned int>       touched_;
+    PointExchange                   exchange_;
     bool                            search_valid_ = false;
     unsigned int                    n_searches_   = 0;
     /// Kernels: a_l and b_l of the linear moment correction; variational: 1 / (cells holding l).

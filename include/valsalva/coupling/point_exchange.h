@@ -1,0 +1,47 @@
+#pragma once
+/**
+ * Sums over the ranks of per-point values that each rank computes only for the Lagrangian
+ * points its own fluid cells touch: the moments of the kernel, the interpolated velocities.
+ * A point's sum is formed at its owner (the rank whose Lagrangian elements hold it; the points
+ * are numbered rank by rank, so each rank owns a contiguous range) and, where asked, sent back
+ * to the ranks that touch it. The messages go only between ranks that share points, so the
+ * cost grows with the points near a rank, not with all points of the part (as an all-reduce
+ * over every point would).
+ */
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/partitioner.h>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace valsalva::coupling
+{
+  class PointExchange
+  {
+  public:
+    /// @p touched: the global indices of the points this rank touches, sorted and unique;
+    /// @p widths: the numbers of values per point that will be exchanged.
+    void reinit(const unsigned int n_global, const unsigned int first_owned, const unsigned int n_owned,
+                const std::vector<unsigned int> &touched, const std::vector<unsigned int> &widths, const MPI_Comm comm);
+
+    /// @p touched_values: @p width values per touched point. Returns the sums over all ranks,
+    /// @p width per owned point.
+    std::vector<double> sum_at_owners(const std::vector<double> &touched_values, const unsigned int width) const;
+
+    /// @p owned_values: @p width values per owned point. Returns them for the touched points.
+    std::vector<double> send_to_touching(const std::vector<double> &owned_values, const unsigned int width) const;
+
+    unsigned int n_owned() const { return n_owned_; }
+    unsigned int n_touched() const { return touched_.size(); }
+
+  private:
+    const std::shared_ptr<const dealii::Utilities::MPI::Partitioner> &partitioner(const unsigned int width) const;
+
+    unsigned int              n_global_ = 0, first_owned_ = 0, n_owned_ = 0;
+    std::vector<unsigned int> touched_;
+    MPI_Comm                  comm_ = MPI_COMM_SELF;
+    /// One partitioner per width (values per point).
+    std::map<unsigned int, std::shared_ptr<const dealii::Utilities::MPI::Partitioner>> partitioners_;
+  };
+} // namespace valsalva::coupling
