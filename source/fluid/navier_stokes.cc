@@ -596,8 +596,16 @@ namespace valsalva::fluid
     Vector<double>                       cell_rhs(n);
     std::vector<types::global_dof_index> dofs(n);
     std::vector<unsigned int>            component(n);
+    std::vector<std::vector<unsigned int>> shapes_of(dim + 1); // the shape functions of each component
+    std::vector<unsigned int>              velocity_shapes;
     for (unsigned int i = 0; i < n; ++i)
-      component[i] = fe_.system_to_component_index(i).first;
+      {
+        component[i] = fe_.system_to_component_index(i).first;
+        shapes_of[component[i]].push_back(i);
+        if (component[i] < dim)
+          velocity_shapes.push_back(i);
+      }
+    std::vector<double> convection_reaction(n);
 
     // Shape data of the (primitive) system element as scalars: value and gradient of the one
     // nonzero component of shape function k. The loops below use them instead of tensor-valued
@@ -652,34 +660,42 @@ namespace valsalva::fluid
               const Tensor<1, dim> rho_w        = convection ? rho * w[q] : Tensor<1, dim>();
               const double         reaction     = mass_coefficient + (convection ? 0.5 * rho * div_w[q] : 0.0);
 
-              for (unsigned int i = 0; i < n; ++i)
+              // By components, so that the loops carry no branches: velocity rows (the
+              // convection-reaction part of a column is the same for every row), then the
+              // continuity rows.
+              for (const unsigned int j : velocity_shapes)
+                convection_reaction[j] = reaction * phi[j] + rho_w * grad_phi[j];
+              for (unsigned int ci = 0; ci < dim; ++ci)
+                for (const unsigned int i : shapes_of[ci])
+                  {
+                    const double         v            = phi[i] * JxW;
+                    const Tensor<1, dim> grad_v       = grad_phi[i] * JxW;
+                    const double         gamma_grad_v = gamma * grad_v[ci];
+                    double              *row          = &cell_matrix(i, 0); // FullMatrix rows are contiguous
+                    for (unsigned int cj = 0; cj < dim; ++cj)
+                      {
+                        if (ci == cj)
+                          for (const unsigned int j : shapes_of[cj])
+                            row[j] += gamma_grad_v * grad_phi[j][cj] + convection_reaction[j] * v +
+                                      mu * (grad_phi[j] * grad_v);
+                        else
+                          for (const unsigned int j : shapes_of[cj])
+                            row[j] += gamma_grad_v * grad_phi[j][cj];
+                        if (newton)
+                          for (const unsigned int j : shapes_of[cj])
+                            row[j] += rho * (grad_w[q][ci][cj] * phi[j] + 0.5 * grad_phi[j][cj] * w[q][ci]) * v;
+                      }
+                    for (const unsigned int j : shapes_of[dim]) // -p div v
+                      row[j] -= grad_v[ci] * phi[j];
+                    cell_rhs(i) += rhs_vector[ci] * v;
+                  }
+              for (const unsigned int i : shapes_of[dim]) // continuity row: -q div u
                 {
-                  const unsigned int ci = component[i];
-                  if (ci == dim) // continuity row: -q div u
-                    {
-                      for (unsigned int j = 0; j < n; ++j)
-                        if (component[j] < dim)
-                          cell_matrix(i, j) -= phi[i] * grad_phi[j][component[j]] * JxW;
-                      continue;
-                    }
-                  const double          v      = phi[i] * JxW;
-                  const Tensor<1, dim>  grad_v = grad_phi[i] * JxW;
-                  for (unsigned int j = 0; j < n; ++j)
-                    {
-                      const unsigned int cj = component[j];
-                      if (cj == dim) // -p div v
-                        {
-                          cell_matrix(i, j) -= grad_v[ci] * phi[j];
-                          continue;
-                        }
-                      double a = gamma * grad_v[ci] * grad_phi[j][cj];
-                      if (ci == cj)
-                        a += (reaction * phi[j] + rho_w * grad_phi[j]) * v + mu * (grad_phi[j] * grad_v);
-                      if (newton)
-                        a += rho * (grad_w[q][ci][cj] * phi[j] + 0.5 * grad_phi[j][cj] * w[q][ci]) * v;
-                      cell_matrix(i, j) += a;
-                    }
-                  cell_rhs(i) += rhs_vector[ci] * v;
+                  const double q_JxW = phi[i] * JxW;
+                  double      *row   = &cell_matrix(i, 0);
+                  for (unsigned int cj = 0; cj < dim; ++cj)
+                    for (const unsigned int j : shapes_of[cj])
+                      row[j] -= q_JxW * grad_phi[j][cj];
                 }
             }
 
