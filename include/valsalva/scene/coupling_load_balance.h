@@ -29,7 +29,10 @@ namespace valsalva
   public:
     /// One cell's fluid work in units of one point-cell pair of the coupling. Measured on the
     /// 3D demo (Q2/Q1, IB_3 and IB_6, one rank, bench/coupling_partition.py): the fluid solve
-    /// took 2.0 ms per cell and step, the coupling 1.5 us per point-cell pair and step.
+    /// took 2.0 ms per cell and step, the coupling 1.5 us per point-cell pair and step. Since
+    /// the coupling keeps its kernel factors (20 December) a pair costs 0.69 us and a cell
+    /// 1.1 ms, a ratio of about 1700; 20 steps of the demo on 2 ranks took 34-40 s for weights
+    /// of 1300 to 5000 and by cell count alike, so the weight is left as it was.
     static constexpr unsigned int cell_weight = 1300;
 
     /// @p weighted false: only measures (balance()); the partition stays by cell count.
