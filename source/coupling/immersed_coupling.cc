@@ -357,7 +357,9 @@ namespace valsalva::coupling
         std::vector<double> holders(n, 0.0), near_holders(n, 0.0);
         claim(1e-10, holders, nullptr);
         std::vector<double> owned_holders = exchange_.sum_at_owners(holders, 1);
-        claim(parameters_.search_margin, near_holders, &(holders = exchange_.send_to_touching(owned_holders, 1)));
+        // only points no cell holds exactly are claimed again with the margin
+        const std::vector<double> held_anywhere = exchange_.send_to_touching(owned_holders, 1);
+        claim(parameters_.search_margin, near_holders, &held_anywhere);
         const std::vector<double> owned_near = exchange_.sum_at_owners(near_holders, 1);
         for (unsigned int k = 0; k < owned_holders.size(); ++k)
           if (owned_holders[k] == 0)

@@ -33,15 +33,19 @@ namespace valsalva::coupling
     std::vector<double> send_to_touching(const std::vector<double> &owned_values, const unsigned int width) const;
 
     unsigned int n_owned() const { return n_owned_; }
-    unsigned int n_touched() const { return touched_.size(); }
+    unsigned int n_touched() const { return n_touched_; }
 
   private:
-    const std::shared_ptr<const dealii::Utilities::MPI::Partitioner> &partitioner(const unsigned int width) const;
+    /// The vector layout for one width (values per point) and where each touched point's values
+    /// sit in it: entry k * width + j of a touched-point list is local element local_index[k * width + j].
+    struct Layout
+    {
+      std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
+      std::vector<unsigned int>                                  local_index;
+    };
+    const Layout &layout(const unsigned int width) const;
 
-    unsigned int              n_global_ = 0, first_owned_ = 0, n_owned_ = 0;
-    std::vector<unsigned int> touched_;
-    MPI_Comm                  comm_ = MPI_COMM_SELF;
-    /// One partitioner per width (values per point).
-    std::map<unsigned int, std::shared_ptr<const dealii::Utilities::MPI::Partitioner>> partitioners_;
+    unsigned int                     n_owned_ = 0, n_touched_ = 0;
+    std::map<unsigned int, Layout> layouts_;
   };
 } // namespace valsalva::coupling
