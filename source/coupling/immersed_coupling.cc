@@ -1,6 +1,7 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
 #include <valsalva/coupling/immersed_coupling.h>
+#include <valsalva/coupling/nearby_points.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -86,38 +87,52 @@ namespace valsalva::coupling
   void ImmersedCoupling<dim>::move_points(const TrilinosWrappers::MPI::Vector &d)
   {
     const bool rules_changed = points_.update(d, spacing_);
-    const auto gathered      = Utilities::MPI::all_gather(comm_, points_.positions());
-    all_positions_.clear();
-    const unsigned int rank = Utilities::MPI::this_mpi_process(comm_);
-    for (unsigned int r = 0; r < gathered.size(); ++r)
-      {
-        if (r == rank)
-          first_local_ = all_positions_.size();
-        all_positions_.insert(all_positions_.end(), gathered[r].begin(), gathered[r].end());
-      }
-
-    bool redo = rules_changed || !search_valid_ || searched_positions_.size() != all_positions_.size();
-    if (!redo)
-      for (unsigned int l = 0; l < all_positions_.size() && !redo; ++l)
-        redo = all_positions_[l].distance(searched_positions_[l]) > parameters_.search_margin * spacing_;
-    if (redo)
+    const auto &owned        = points_.positions();
+    bool        redo         = rules_changed || !search_valid_ || searched_positions_.size() != owned.size();
+    for (unsigned int k = 0; k < owned.size() && !redo; ++k)
+      redo = owned[k].distance(searched_positions_[k]) > parameters_.search_margin * spacing_;
+    if (Utilities::MPI::logical_or(redo, comm_))
       search();
+    else
+      {
+        // The touched points' new positions, from their owners.
+        std::vector<double> coordinates(owned.size() * dim);
+        for (unsigned int k = 0; k < owned.size(); ++k)
+          for (unsigned int d = 0; d < dim; ++d)
+            coordinates[k * dim + d] = owned[k][d];
+        const std::vector<double> touched = exchange_.send_to_touching(coordinates, dim);
+        for (unsigned int l = 0; l < touched_positions_.size(); ++l)
+          for (unsigned int d = 0; d < dim; ++d)
+            touched_positions_[l][d] = touched[l * dim + d];
+      }
     compute_weights();
   }
 
   template <int dim>
   void ImmersedCoupling<dim>::search()
   {
-    const auto   tree  = pack_rtree_of_indices(all_positions_);
+    std::tie(first_local_, n_global_) = first_and_total(points_.n_points(), comm_);
     const double reach = (half_support(parameters_.kernel) + parameters_.search_margin) * spacing_ * (1 + 1e-10);
-    candidates_.clear();
+    std::vector<std::pair<CellId, BoundingBox<dim>>> cell_boxes;
     for (const auto &cell : fluid_dofs_.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           auto box = fluid_mapping_.get_bounding_box(cell);
           box.extend(reach);
+          cell_boxes.emplace_back(cell->id(), box);
+        }
+    // Only the points within reach of this rank's cells come here (numbered among them, in
+    // the order of their global numbers).
+    const NearbyPoints<dim> nearby =
+      gather_points_in(cover_in_tree_order(cell_boxes, max_boxes_per_rank), points_.positions(), first_local_, comm_);
+    const auto tree = pack_rtree_of_indices(nearby.positions);
+    candidates_.clear();
+    unsigned int k = 0;
+    for (const auto &cell : fluid_dofs_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
           std::vector<unsigned int> found;
-          tree.query(boost::geometry::index::intersects(box), std::back_inserter(found));
+          tree.query(boost::geometry::index::intersects(cell_boxes[k++].second), std::back_inserter(found));
           if (!found.empty())
             {
               std::sort(found.begin(), found.end());
@@ -125,19 +140,28 @@ namespace valsalva::coupling
             }
         }
     // From here on a candidate's points are numbered among the points this rank touches.
-    touched_.clear();
+    std::vector<unsigned int> touched_nearby;
     for (const auto &c : candidates_)
-      touched_.insert(touched_.end(), c.points.begin(), c.points.end());
-    std::sort(touched_.begin(), touched_.end());
-    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+      touched_nearby.insert(touched_nearby.end(), c.points.begin(), c.points.end());
+    std::sort(touched_nearby.begin(), touched_nearby.end());
+    touched_nearby.erase(std::unique(touched_nearby.begin(), touched_nearby.end()), touched_nearby.end());
     for (auto &c : candidates_)
       for (auto &l : c.points)
-        l = std::lower_bound(touched_.begin(), touched_.end(), l) - touched_.begin();
-    exchange_.reinit(all_positions_.size(), first_local_, points_.n_points(), touched_,
-                     {1, dim, 1 + dim, 1 + dim + dim * dim}, comm_);
+        l = std::lower_bound(touched_nearby.begin(), touched_nearby.end(), l) - touched_nearby.begin();
+    touched_.clear();
+    touched_positions_.clear();
+    for (const unsigned int i : touched_nearby)
+      {
+        touched_.push_back(nearby.ids[i]);
+        touched_positions_.push_back(nearby.positions[i]);
+      }
+    exchange_.reinit(n_global_, first_local_, points_.n_points(), touched_, {1, dim, 1 + dim, 1 + dim + dim * dim},
+                     comm_);
     if (parameters_.kernel != Kernel::variational)
       find_box_cells();
-    searched_positions_ = all_positions_;
+    searched_positions_ = points_.positions();
+    most_received_      = Utilities::MPI::max(static_cast<unsigned int>(nearby.ids.size()), comm_);
+    most_touched_       = Utilities::MPI::max(static_cast<unsigned int>(touched_.size()), comm_);
     search_valid_       = true;
     ++n_searches_;
   }
@@ -513,16 +537,21 @@ namespace valsalva::coupling
   void ImmersedCoupling<dim>::check_every_point_reached(const std::vector<double> &owned_values,
                                                         const unsigned int         width) const
   {
-    // Every rank stops with the same message: the first point (over all ranks) no fluid cell reached.
-    unsigned int first = all_positions_.size();
-    for (unsigned int k = 0; k < exchange_.n_owned() && first == all_positions_.size(); ++k)
+    // Every rank stops with the same message: the first point (over all ranks) no fluid cell
+    // reached, its position sent from its owner.
+    unsigned int first = n_global_;
+    for (unsigned int k = 0; k < exchange_.n_owned() && first == n_global_; ++k)
       if (!(owned_values[k * width] > 0))
         first = first_local_ + k;
     first = Utilities::MPI::min(first, comm_);
-    if (first < all_positions_.size())
+    if (first < n_global_)
       {
+        Point<dim> unreached;
+        if (first >= first_local_ && first < first_local_ + exchange_.n_owned())
+          unreached = points_.positions()[first - first_local_];
+        unreached = Point<dim>(Utilities::MPI::sum(static_cast<const Tensor<1, dim> &>(unreached), comm_));
         std::ostringstream s;
-        s << "Part " << part_.name() << ": the Lagrangian point " << all_positions_[first]
+        s << "Part " << part_.name() << ": the Lagrangian point " << unreached
           << " is outside the fluid domain (no fluid cell within the reach of the coupling kernel "
           << kernel_name(parameters_.kernel) << "). Keep the parts inside the fluid mesh, away from its boundary.";
         AssertThrow(false, ExcSceneError(s.str()));

@@ -1,5 +1,6 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
+#include <valsalva/coupling/nearby_points.h>
 #include <valsalva/coupling/step_limit.h>
 #include <valsalva/fluid/boundary_conditions.h>
 #include <valsalva/scene/immersed_structures.h>
@@ -485,28 +486,40 @@ namespace valsalva
   {
     if (parameters_.band_level == 0)
       return false;
-    std::vector<Point<dim>> points;
-    double                  reach_in_spacings = parameters_.band_width;
+    double reach_in_spacings = parameters_.band_width;
     for (const auto &p : parts_)
-      {
-        points.insert(points.end(), p->coupling->all_positions().begin(), p->coupling->all_positions().end());
-        reach_in_spacings =
-          std::max(reach_in_spacings, coupling::half_support(p->coupling->parameters().kernel) + parameters_.band_width);
-      }
-    const auto         tree   = pack_rtree_of_indices(points);
-    const unsigned int degree = fluid_.fe().base_element(0).degree;
-    bool               any    = false;
+      reach_in_spacings =
+        std::max(reach_in_spacings, coupling::half_support(p->coupling->parameters().kernel) + parameters_.band_width);
+    // Each cell's box grown by the band's reach at the spacing it would have at the band level.
+    const unsigned int                               degree = fluid_.fe().base_element(0).degree;
+    std::vector<std::pair<CellId, BoundingBox<dim>>> cell_boxes;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          const unsigned int level = cell->level();
-          // The node spacing this cell would have at the band level.
           const double target_spacing =
-            cell->minimum_vertex_distance() / degree / std::pow(2.0, double(parameters_.band_level) - level);
+            cell->minimum_vertex_distance() / degree / std::pow(2.0, double(parameters_.band_level) - cell->level());
           auto box = fluid_.mapping().get_bounding_box(cell);
           box.extend(reach_in_spacings * target_spacing);
+          cell_boxes.emplace_back(cell->id(), box);
+        }
+    // Only the points near this rank's cells, from every part.
+    const auto              cover = coupling::cover_in_tree_order(cell_boxes, band_boxes_per_rank);
+    std::vector<Point<dim>> points;
+    for (const auto &p : parts_)
+      {
+        const auto nearby = coupling::gather_points_in(cover, p->coupling->points().positions(),
+                                                       p->coupling->first_owned_point(), fluid_.communicator());
+        points.insert(points.end(), nearby.positions.begin(), nearby.positions.end());
+      }
+    const auto   tree = pack_rtree_of_indices(points);
+    bool         any  = false;
+    unsigned int k    = 0;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const unsigned int        level = cell->level();
           std::vector<unsigned int> found;
-          tree.query(boost::geometry::index::intersects(box), std::back_inserter(found));
+          tree.query(boost::geometry::index::intersects(cell_boxes[k++].second), std::back_inserter(found));
           if (!found.empty())
             {
               cell->clear_coarsen_flag();
@@ -575,6 +588,8 @@ namespace valsalva
         o.set("kernel", coupling::kernel_name(p->coupling->parameters().kernel));
         o.set("point_density", p->coupling->parameters().point_density);
         o.set("lagrangian_points", static_cast<long long>(p->coupling->n_global_points()));
+        o.set("most_points_received_by_a_rank", static_cast<long long>(p->coupling->most_points_received()));
+        o.set("most_points_touched_by_a_rank", static_cast<long long>(p->coupling->most_points_touched()));
         o.set("eulerian_spacing", p->coupling->spacing());
         o.set("searches", static_cast<long long>(p->coupling->n_searches()));
         o.set("elastic_energy", p->energy);

@@ -91,12 +91,16 @@ namespace valsalva::coupling
     void add_cell_loads(std::map<dealii::CellId, unsigned int> &loads) const;
 
     const LagrangianPoints<dim> &points() const { return points_; }
-    /// Every rank's points, as gathered by the last move_points().
-    const std::vector<dealii::Point<dim>> &all_positions() const { return all_positions_; }
     /// The Eulerian spacing dx (and kernel width h).
     double       spacing() const { return spacing_; }
     unsigned int n_searches() const { return n_searches_; }
-    unsigned int n_global_points() const { return all_positions_.size(); }
+    /// At the last search, over the ranks: the most points a rank received (those near its
+    /// cells' cover) and the most its cells touch (within the kernel's reach and the margin).
+    unsigned int most_points_received() const { return most_received_; }
+    unsigned int most_points_touched() const { return most_touched_; }
+    /// The global number of this rank's first point, and the points of all ranks (as of the last search).
+    unsigned int first_owned_point() const { return first_local_; }
+    unsigned int n_global_points() const { return n_global_; }
     const CouplingParameters &parameters() const { return parameters_; }
 
   private:
@@ -132,7 +136,7 @@ namespace valsalva::coupling
     static bool is_box(const CellCandidates &c) { return !c.axis_coordinates[0].empty(); }
     void search();
     /// The position of the @p l-th touched point.
-    const dealii::Point<dim> &position(const unsigned int l) const { return all_positions_[touched_[l]]; }
+    const dealii::Point<dim> &position(const unsigned int l) const { return touched_positions_[l]; }
     /// Stops every rank if an owned point has no fluid cell within its kernel's reach
     /// (@p owned_values: @p width per owned point, the first its zeroth moment or holder count).
     void check_every_point_reached(const std::vector<double> &owned_values, const unsigned int width) const;
@@ -183,16 +187,21 @@ namespace valsalva::coupling
     LagrangianPoints<dim>                    points_;
     double                                   spacing_ = 0;
 
-    std::vector<dealii::Point<dim>> all_positions_;  ///< every rank's points, rank by rank
-    unsigned int                    first_local_ = 0; ///< this rank's first point in all_positions_
-    std::vector<dealii::Point<dim>> searched_positions_;
+    /// The boxes that cover a rank's cells when it asks for the points near them: more fit the
+    /// cells closer (fewer points sent) but every rank receives all ranks' boxes at each search.
+    static constexpr unsigned int max_boxes_per_rank = 32;
+    unsigned int                    first_local_ = 0; ///< the global number of this rank's first point
+    unsigned int                    n_global_    = 0; ///< the points of all ranks
+    std::vector<dealii::Point<dim>> searched_positions_; ///< this rank's points at the last search
     std::vector<CellCandidates>     candidates_;
     /// The points this rank's candidate cells touch (global indices, sorted): the candidates'
     /// point numbers, the corrections and the partial sums are numbered among these.
     std::vector<unsigned int>       touched_;
+    std::vector<dealii::Point<dim>> touched_positions_;
     PointExchange                   exchange_;
     bool                            search_valid_ = false;
     unsigned int                    n_searches_   = 0;
+    unsigned int                    most_received_ = 0, most_touched_ = 0;
     /// Kernels: a_l and b_l of the linear moment correction; variational: 1 / (cells holding l).
     std::vector<LineSlot>               line_cache_;      ///< n_line_slots() per point and axis, in compute_weights()
     std::vector<unsigned int>           line_cache_next_; ///< the slot to replace next
