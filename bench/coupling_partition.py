@@ -3,8 +3,8 @@
 (deal.II's default) and by the coupling's work (Coupling/Partition by coupling work), all three
 in the same invocation.
 
-prm/aortic_root_demo.prm as shipped (3 steps of 2e-4 s, 8 x 8 x 16 Q2 cells, 2.1e5 Lagrangian
-points). Reports the wall time by phase (summary.json), the busiest rank's share of the
+prm/aortic_root_demo.prm, its first STEPS steps (8 x 8 x 16 Q2 cells; the wall at Gauss points,
+the leaflets at their nodes). Reports the wall time by phase (summary.json), the busiest rank's share of the
 coupling's point-cell pairs over the mean (the run's log) and, as a check that the partition
 changes only the cost, the maximum fluid speed after each step (timeseries.csv).
 
@@ -24,6 +24,9 @@ ROOT = Path(__file__).resolve().parent.parent
 VALSALVA = ROOT / "build" / "app" / "valsalva"
 WORK = ROOT / "output" / "bench_coupling_partition"
 SCENE = ROOT / "prm" / "aortic_root_demo.prm"
+STEPS = 20
+# Single runs on this machine vary by up to 20 %: each case runs REPEATS times, the fastest counts.
+REPEATS = 3
 PHASES = ["setup", "fluid solve", "coupling: points and search", "coupling: interpolation",
           "coupling: spreading", "coupling: forces"]
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
@@ -33,6 +36,9 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
 def run(tag, ranks, weighted):
     text = SCENE.read_text()
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / tag}", text)
+    start = float(re.search(r"set Start time *= *([0-9.eE+-]+)", text).group(1))
+    dt = float(re.search(r"set Time step *= *([0-9.eE+-]+)", text).group(1))
+    text = re.sub(r"set End time *=.*", f"set End time   = {start + STEPS * dt:.6g}", text)
     text = text.replace("subsection Coupling\n",
                         f"subsection Coupling\n  set Partition by coupling work = {'true' if weighted else 'false'}\n", 1)
     prm = WORK / f"{tag}.prm"
@@ -50,18 +56,20 @@ def main():
     cases = [("1 rank", 1, False), ("2 ranks, by cell count", 2, False), ("2 ranks, by coupling work", 2, True)]
     results = []
     for name, ranks, weighted in cases:
-        results.append((name,) + run(re.sub(r"[^A-Za-z0-9]+", "_", name), ranks, weighted))
-        print(name, results[-1][1]["wall_time"], flush=True)
+        runs = [run(re.sub(r"[^A-Za-z0-9]+", "_", name), ranks, weighted) for _ in range(REPEATS)]
+        print(name, [r[0]["wall_time"] for r in runs], flush=True)
+        results.append((name,) + min(runs, key=lambda r: r[0]["wall_time"]))
     lines = ["# The 3D demo's coupling on one and two ranks", "",
              f"`bench/coupling_partition.py` on {platform.node()} ({platform.processor() or platform.machine()}, "
-             f"{os.cpu_count()} cores, Release build): `prm/aortic_root_demo.prm` (3 steps), the three runs one "
-             "after the other in one invocation. Seconds over the 3 steps (summary.json); pair imbalance: the "
+             f"{os.cpu_count()} cores, Release build): `prm/aortic_root_demo.prm` ({STEPS} steps), the three runs one "
+             f"after the other in one invocation, each {REPEATS} times, the fastest shown. Seconds over the {STEPS} steps "
+             "(summary.json); pair imbalance: the "
              "busiest rank's share of the coupling's point-cell pairs over the mean share (1 = balanced).", "",
-             "| run | pair imbalance | " + " | ".join(PHASES) + " | total | max speed after each step (cm/s) |",
+             "| run | pair imbalance | " + " | ".join(PHASES) + " | total | max speed after every 5th step (cm/s) |",
              "|---|---|" + "---|" * (len(PHASES) + 2)]
     for name, summary, imbalance, rows in results:
         phases = summary["wall_time_by_phase"]
-        speeds = ", ".join(f"{float(r['max_velocity']):.4f}" for r in rows)
+        speeds = ", ".join(f"{float(r['max_velocity']):.4f}" for r in rows[4::5])
         lines.append(f"| {name} | {imbalance:.2f} | " + " | ".join(f"{phases.get(p, 0.0):.1f}" for p in PHASES) +
                      f" | {summary['wall_time']:.1f} | {speeds} |")
     (ROOT / "doc" / "coupling-partition.md").write_text("\n".join(lines) + "\n")

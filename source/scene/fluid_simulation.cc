@@ -563,6 +563,7 @@ namespace valsalva
                 immersed_->start();
                 refine_initial_band();
                 balance_coupling_load();
+                immersed_->log_placement();
               }
             solver_->set_initial_condition(scene_parameters_.start_time);
           }

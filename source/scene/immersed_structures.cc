@@ -321,6 +321,15 @@ namespace valsalva
         measure(*p);
         Vector f = p->part->make_vector();
         p->energy = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
+        update_step_limit(*p, scene_.parameters().time_step, 0);
+      }
+  }
+
+  template <int dim>
+  void ImmersedStructures<dim>::log_placement() const
+  {
+    for (const auto &p : parts_)
+      {
         log_ << "Coupled part " << p->part->name() << ": " << p->coupling->n_global_points()
              << " Lagrangian points, Eulerian spacing " << p->coupling->spacing() << " cm, kernel "
              << coupling::kernel_name(p->coupling->parameters().kernel);
@@ -331,7 +340,6 @@ namespace valsalva
         log_ << std::endl;
         if (const std::string limit = step_limit_report(*p); !limit.empty())
           log_ << limit << std::endl;
-        update_step_limit(*p, scene_.parameters().time_step, 0);
       }
   }
 

@@ -68,8 +68,10 @@ namespace valsalva
     /// For the dry run; @p levels_to_come: refinement levels the run adds at its start (by
     /// regions or the band), which halve the spacing each and tighten the step limit.
     std::vector<std::string> report(const unsigned int levels_to_come = 0) const;
-    /// Sets the initial displacements and places the points (after the fluid mesh is final).
+    /// Sets the initial displacements and places the points (again after each band level).
     void start();
+    /// Logs each part's points, spacing and step limit: once, when the fluid mesh is final.
+    void log_placement() const;
     void before_fluid_step(const double dt);
     /// @p old_solution: the fluid solution before the step (with ghosts).
     void after_fluid_step(const dealii::TrilinosWrappers::MPI::BlockVector &old_solution, const double dt,
