@@ -12,22 +12,20 @@ cells, 4 steps, checkpoint every 2). Writes doc/checkpoint-cost.md.
 """
 import json
 import platform
-import re
 import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench"))
+from study_tools import short_variant  # noqa: E402
+
 VALSALVA = ROOT / "build" / "app" / "valsalva"
 WORK = ROOT / "output" / "bench_checkpoint_cost"
 
 
 def variant(base, tag, steps, dt, interval, edits):
-    text = (ROOT / base).read_text()
-    text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / tag}", text)
-    text = re.sub(r"set End time *=.*", f"set End time  = {steps * dt}", text)
-    text = re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
-    for old, new in edits:
-        text = text.replace(old, new)
+    text = short_variant((ROOT / base).read_text(), WORK / tag, steps * dt, edits)
     minutes = 0
     return text + f"subsection Checkpoints\n  set Interval (steps) = {interval}\n  set Interval (minutes) = {minutes}\nend\n"
 

@@ -14,9 +14,13 @@ import json
 import platform
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench"))
+from study_tools import short_variant  # noqa: E402
+
 VALSALVA = ROOT / "build" / "app" / "valsalva"
 WORK = ROOT / "output" / "bench_coupling_cost"
 PHASES = ["fluid solve", "coupling: forces", "coupling: spreading", "coupling: interpolation",
@@ -24,12 +28,7 @@ PHASES = ["fluid solve", "coupling: forces", "coupling: spreading", "coupling: i
 
 
 def variant(base, tag, steps, dt, edits, fluid_only):
-    text = (ROOT / base).read_text()
-    text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / tag}", text)
-    text = re.sub(r"set End time *=.*", f"set End time  = {steps * dt}", text)
-    text = re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
-    for old, new in edits:
-        text = text.replace(old, new)
+    text = short_variant((ROOT / base).read_text(), WORK / tag, steps * dt, edits)
     if fluid_only:
         text = re.sub(r"set Effects *=.*", "set Effects          = fluid", text)
     return text

@@ -1,4 +1,17 @@
-"""Helpers shared by the benches: flow volumes, the closing volume, and the error-against-time plot."""
+"""Helpers shared by the benches: a scene's short variant, flow volumes, the closing volume, and the
+error-against-time plot."""
+import re
+
+
+def short_variant(text, output_directory, end_time, edits=()):
+    """A scene's text with its output in output_directory, ending at end_time, without field
+    output, and with each (old, new) of edits replaced."""
+    text = re.sub(r"set Output directory *=.*", f"set Output directory = {output_directory}", text)
+    text = re.sub(r"set End time *=.*", f"set End time  = {end_time}", text)
+    text = re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
+    for old, new in edits:
+        text = text.replace(old, new)
+    return text
 
 
 def flow_volumes(t, q):
