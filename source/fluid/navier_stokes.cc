@@ -61,12 +61,20 @@ namespace valsalva::fluid
                       "(sparse LU of the velocity block, robust but costly in 3d), or automatic "
                       "(direct for steady 2d solves, amg otherwise).");
     prm.declare_entry("Preconditioner refresh interval",
-                      "10",
+                      "100",
                       Patterns::Integer(1),
-                      "Time-dependent runs: rebuild the velocity-block preconditioner every this many "
-                      "time steps, and sooner when GMRES needs more than twice the iterations it "
-                      "needed right after the last rebuild (the matrix changes slowly from step to "
-                      "step). Steady solves rebuild it at every Newton/Picard iteration.");
+                      "Time-dependent runs: rebuild the velocity-block preconditioner at the latest every "
+                      "this many time steps; sooner when the GMRES iterations it has cost beyond those "
+                      "right after the last rebuild add up to Preconditioner rebuild cost, or when a "
+                      "solve needs more than twice those iterations (the matrix changes slowly from step "
+                      "to step). Steady solves rebuild it at every Newton/Picard iteration.");
+    prm.declare_entry("Preconditioner rebuild cost",
+                      "40",
+                      Patterns::Integer(1),
+                      "What a rebuild of the velocity-block AMG costs, in GMRES iterations: once the "
+                      "iterations beyond those right after the last rebuild add up to this, it is rebuilt. "
+                      "About 40 on the 3D demo (2.5 s of ML set-up against 0.06 s per iteration); less in "
+                      "2D. A count, not a time, so that runs repeat exactly.");
     prm.leave_subsection();
     prm.enter_subsection("Nonlinear solver");
     prm.declare_entry("Method", "newton", Patterns::Selection("newton|picard"), "Steady Navier-Stokes iteration.");
@@ -96,6 +104,7 @@ namespace valsalva::fluid
     linear_tolerance       = prm.get_double("Tolerance");
     linear_max_iterations  = prm.get_integer("Maximum iterations");
     preconditioner_refresh = prm.get_integer("Preconditioner refresh interval");
+    rebuild_cost_iterations = prm.get_integer("Preconditioner rebuild cost");
     velocity_solver        = prm.get("Velocity block solver");
     prm.leave_subsection();
     prm.enter_subsection("Nonlinear solver");
@@ -778,7 +787,9 @@ namespace valsalva::fluid
       assemble_pressure_operators();
     // A new BDF order changes the mass term of A by half: the AMG of the first (BDF1) step kept
     // for the next 9 BDF2 steps took 14-15 iterations each instead of 3.
+    // The excess iterations of an aging AMG add up to what a rebuild costs: rebuild.
     const bool stale = solves_since_preconditioner_ >= parameters_.preconditioner_refresh ||
+                       excess_iterations_ >= parameters_.rebuild_cost_iterations ||
                        last_iterations_ > 2 * std::max(iterations_after_rebuild_, 5u) ||
                        bdf_alpha0_ != alpha0_of_preconditioner_;
     if (!velocity_preconditioner_ || steady_ || stale)
@@ -838,7 +849,12 @@ namespace valsalva::fluid
       }
     last_iterations_ = control.last_step();
     if (rebuilt)
-      iterations_after_rebuild_ = last_iterations_;
+      {
+        iterations_after_rebuild_ = last_iterations_;
+        excess_iterations_        = 0;
+      }
+    else if (last_iterations_ > iterations_after_rebuild_)
+      excess_iterations_ += last_iterations_ - iterations_after_rebuild_;
     constraints.distribute(x);
     if (pressure_defined_up_to_constant_)
       normalize_pressure(x);

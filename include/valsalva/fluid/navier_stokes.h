@@ -48,7 +48,8 @@ namespace valsalva::fluid
 
     double       linear_tolerance       = 1e-8; ///< relative to the right-hand side
     unsigned int linear_max_iterations  = 1000;
-    unsigned int preconditioner_refresh = 10; ///< unsteady: rebuild AMG every this many steps
+    unsigned int preconditioner_refresh = 100; ///< unsteady: rebuild AMG at the latest every this many steps
+    unsigned int rebuild_cost_iterations = 40; ///< ... or once the excess GMRES iterations add up to this
     std::string  velocity_solver        = "automatic"; ///< automatic | amg | direct
 
     bool         newton                = true; ///< steady: Newton, else Picard
@@ -213,6 +214,7 @@ namespace valsalva::fluid
     unsigned int solves_since_preconditioner_ = 0;
     double       alpha0_of_preconditioner_    = 0; ///< the BDF coefficient of the matrix it was built from
     unsigned int iterations_after_rebuild_    = 0; ///< GMRES iterations of the first solve after a rebuild
+    unsigned int excess_iterations_           = 0; ///< iterations beyond that since, summed
     unsigned int last_iterations_             = 0;
     unsigned int robust_fallbacks_            = 0; ///< solves that needed the robust smoother
     bool         pressure_operators_valid_    = false;
