@@ -124,7 +124,7 @@ namespace valsalva::coupling
     // Only the points within reach of this rank's cells come here (numbered among them, in
     // the order of their global numbers).
     const NearbyPoints<dim> nearby =
-      gather_points_in(cover_in_tree_order(cell_boxes, max_boxes_per_rank), points_.positions(), first_local_, comm_);
+      gather_points_in(cover_in_tree_order(cell_boxes, cover_boxes_per_rank), points_.positions(), first_local_, comm_);
     const auto tree = pack_rtree_of_indices(nearby.positions);
     candidates_.clear();
     unsigned int k = 0;

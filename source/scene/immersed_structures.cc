@@ -510,16 +510,14 @@ namespace valsalva
           box.extend(reach_in_spacings * target_spacing);
           cell_boxes.emplace_back(cell->id(), box);
         }
-    // Only the points near this rank's cells, from every part.
-    const auto              cover = coupling::cover_in_tree_order(cell_boxes, band_boxes_per_rank);
-    std::vector<Point<dim>> points;
+    // Only the points near this rank's cells, of all parts in one exchange (numbered as one list).
+    std::vector<Point<dim>> owned;
     for (const auto &p : parts_)
-      {
-        const auto nearby = coupling::gather_points_in(cover, p->coupling->points().positions(),
-                                                       p->coupling->first_owned_point(), fluid_.communicator());
-        points.insert(points.end(), nearby.positions.begin(), nearby.positions.end());
-      }
-    const auto   tree = pack_rtree_of_indices(points);
+      owned.insert(owned.end(), p->coupling->points().positions().begin(), p->coupling->points().positions().end());
+    const auto nearby = coupling::gather_points_in(coupling::cover_in_tree_order(cell_boxes, coupling::cover_boxes_per_rank),
+                                                   owned, coupling::first_and_total(owned.size(), fluid_.communicator()).first,
+                                                   fluid_.communicator());
+    const auto   tree = pack_rtree_of_indices(nearby.positions);
     bool         any  = false;
     unsigned int k    = 0;
     for (const auto &cell : triangulation.active_cell_iterators())

@@ -98,8 +98,7 @@ namespace valsalva::coupling
     /// cells' cover) and the most its cells touch (within the kernel's reach and the margin).
     unsigned int most_points_received() const { return most_received_; }
     unsigned int most_points_touched() const { return most_touched_; }
-    /// The global number of this rank's first point, and the points of all ranks (as of the last search).
-    unsigned int first_owned_point() const { return first_local_; }
+    /// The points of all ranks (as of the last search).
     unsigned int n_global_points() const { return n_global_; }
     const CouplingParameters &parameters() const { return parameters_; }
 
@@ -187,9 +186,6 @@ namespace valsalva::coupling
     LagrangianPoints<dim>                    points_;
     double                                   spacing_ = 0;
 
-    /// The boxes that cover a rank's cells when it asks for the points near them: more fit the
-    /// cells closer (fewer points sent) but every rank receives all ranks' boxes at each search.
-    static constexpr unsigned int max_boxes_per_rank = 32;
     unsigned int                    first_local_ = 0; ///< the global number of this rank's first point
     unsigned int                    n_global_    = 0; ///< the points of all ranks
     std::vector<dealii::Point<dim>> searched_positions_; ///< this rank's points at the last search

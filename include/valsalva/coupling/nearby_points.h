@@ -16,6 +16,11 @@
 
 namespace valsalva::coupling
 {
+  /// The boxes that cover a rank's cells when it asks for the points near them: more fit the
+  /// cells closer (fewer points sent), but every rank receives all ranks' boxes at each search.
+  /// 32 gave exactly the touched points on the 3D demo on 4 and 8 ranks (doc/coupling.md).
+  constexpr unsigned int cover_boxes_per_rank = 32;
+
   /// At most @p max_boxes boxes that cover @p cell_boxes: the cells are put in tree order (their
   /// CellIds, p4est's space-filling curve, so runs are compact), runs of consecutive cells are
   /// merged into one box while that adds no volume, and then the neighbouring boxes whose

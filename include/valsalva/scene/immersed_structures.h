@@ -109,8 +109,6 @@ namespace valsalva
     void     restore(const Snapshot &snapshot);
 
   private:
-    /// How many boxes cover a rank's cells when it asks for the points near them (mark_band).
-    static constexpr unsigned int band_boxes_per_rank = 32;
     struct CoupledPart;
     void measure(CoupledPart &p) const;
     /// The thin-wall step limit (coupling/step_limit.h) of a part thinner than its kernel at the
