@@ -5,13 +5,10 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/boost_adaptors/bounding_box.h>
-#include <deal.II/boost_adaptors/point.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/fe_values_extractors.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/full_matrix.h>
-#include <deal.II/numerics/rtree.h>
 
 #include <algorithm>
 #include <cmath>
@@ -96,14 +93,7 @@ namespace valsalva::coupling
     else
       {
         // The touched points' new positions, from their owners.
-        std::vector<double> coordinates(owned.size() * dim);
-        for (unsigned int k = 0; k < owned.size(); ++k)
-          for (unsigned int d = 0; d < dim; ++d)
-            coordinates[k * dim + d] = owned[k][d];
-        const std::vector<double> touched = exchange_.send_to_touching(coordinates, dim);
-        for (unsigned int l = 0; l < touched_positions_.size(); ++l)
-          for (unsigned int d = 0; d < dim; ++d)
-            touched_positions_[l][d] = touched[l * dim + d];
+        unflatten<dim>(exchange_.send_to_touching(flatten<dim>(owned), dim), touched_positions_);
       }
     compute_weights();
   }
@@ -123,22 +113,14 @@ namespace valsalva::coupling
         }
     // Only the points within reach of this rank's cells come here (numbered among them, in
     // the order of their global numbers).
-    const NearbyPoints<dim> nearby =
-      gather_points_in(cover_in_tree_order(cell_boxes, cover_boxes_per_rank), points_.positions(), first_local_, comm_);
-    const auto tree = pack_rtree_of_indices(nearby.positions);
+    const PointsByCell<dim> by_cell = points_in_cell_boxes(cell_boxes, points_.positions(), first_local_, comm_);
+    const NearbyPoints<dim> &nearby  = by_cell.nearby;
     candidates_.clear();
     unsigned int k = 0;
     for (const auto &cell : fluid_dofs_.active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          std::vector<unsigned int> found;
-          tree.query(boost::geometry::index::intersects(cell_boxes[k++].second), std::back_inserter(found));
-          if (!found.empty())
-            {
-              std::sort(found.begin(), found.end());
-              candidates_.push_back({cell, std::move(found), {}, {}, {}, {}, {}, {}, {}});
-            }
-        }
+        if (const auto &found = by_cell.in_cell[k++]; !found.empty())
+          candidates_.push_back({cell, found, {}, {}, {}, {}, {}, {}, {}});
     // From here on a candidate's points are numbered among the points this rank touches.
     std::vector<unsigned int> touched_nearby;
     for (const auto &c : candidates_)
@@ -160,8 +142,11 @@ namespace valsalva::coupling
     if (parameters_.kernel != Kernel::variational)
       find_box_cells();
     searched_positions_ = points_.positions();
-    most_received_      = Utilities::MPI::max(static_cast<unsigned int>(nearby.ids.size()), comm_);
-    most_touched_       = Utilities::MPI::max(static_cast<unsigned int>(touched_.size()), comm_);
+    const unsigned int counts[2] = {static_cast<unsigned int>(nearby.ids.size()), static_cast<unsigned int>(touched_.size())};
+    unsigned int       most[2];
+    Utilities::MPI::max(ArrayView<const unsigned int>(counts, 2), comm_, ArrayView<unsigned int>(most, 2));
+    most_received_ = most[0];
+    most_touched_  = most[1];
     search_valid_       = true;
     ++n_searches_;
   }
@@ -564,15 +549,11 @@ namespace valsalva::coupling
   {
     AssertDimension(F.size(), points_.n_points());
     // The weighted point forces, from their owners to the ranks whose cells they touch.
-    std::vector<double> weighted(F.size() * dim);
+    std::vector<Tensor<1, dim>> weighted(F.size());
     for (unsigned int k = 0; k < F.size(); ++k)
-      for (unsigned int d = 0; d < dim; ++d)
-        weighted[k * dim + d] = F[k][d] * points_.weights()[k];
-    const std::vector<double>   touched_F = exchange_.send_to_touching(weighted, dim);
+      weighted[k] = F[k] * points_.weights()[k];
     std::vector<Tensor<1, dim>> all_F(touched_.size());
-    for (unsigned int l = 0; l < all_F.size(); ++l)
-      for (unsigned int d = 0; d < dim; ++d)
-        all_F[l][d] = touched_F[l * dim + d];
+    unflatten<dim>(exchange_.send_to_touching(flatten<dim>(weighted), dim), all_F);
 
     const auto                          &fe = fluid_dofs_.get_fe();
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell()), velocity_dofs;
@@ -692,11 +673,8 @@ namespace valsalva::coupling
             });
           }
       }
-    const std::vector<double>   owned = exchange_.sum_at_owners(sums, dim);
     std::vector<Tensor<1, dim>> result(points_.n_points());
-    for (unsigned int k = 0; k < result.size(); ++k)
-      for (unsigned int d = 0; d < dim; ++d)
-        result[k][d] = owned[k * dim + d];
+    unflatten<dim>(exchange_.sum_at_owners(sums, dim), result);
     return result;
   }
 

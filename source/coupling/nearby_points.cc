@@ -141,6 +141,24 @@ namespace valsalva::coupling
     return nearby;
   }
 
+  template <int dim>
+  PointsByCell<dim> points_in_cell_boxes(const std::vector<std::pair<CellId, BoundingBox<dim>>> &cell_boxes,
+                                         const std::vector<Point<dim>> &owned, const unsigned int first_owned,
+                                         const MPI_Comm comm)
+  {
+    PointsByCell<dim> result;
+    result.nearby    = gather_points_in(cover_in_tree_order(cell_boxes, cover_boxes_per_rank), owned, first_owned, comm);
+    const auto tree  = pack_rtree_of_indices(result.nearby.positions);
+    result.in_cell.resize(cell_boxes.size());
+    for (std::size_t k = 0; k < cell_boxes.size(); ++k)
+      {
+        auto &found = result.in_cell[k];
+        tree.query(boost::geometry::index::intersects(cell_boxes[k].second), std::back_inserter(found));
+        std::sort(found.begin(), found.end());
+      }
+    return result;
+  }
+
   template std::vector<BoundingBox<2>> cover_in_tree_order(std::vector<std::pair<CellId, BoundingBox<2>>>,
                                                            const unsigned int);
   template std::vector<BoundingBox<3>> cover_in_tree_order(std::vector<std::pair<CellId, BoundingBox<3>>>,
@@ -149,4 +167,8 @@ namespace valsalva::coupling
                                             const unsigned int, const MPI_Comm);
   template NearbyPoints<3> gather_points_in(const std::vector<BoundingBox<3>> &, const std::vector<Point<3>> &,
                                             const unsigned int, const MPI_Comm);
+  template PointsByCell<2> points_in_cell_boxes(const std::vector<std::pair<CellId, BoundingBox<2>>> &,
+                                                const std::vector<Point<2>> &, const unsigned int, const MPI_Comm);
+  template PointsByCell<3> points_in_cell_boxes(const std::vector<std::pair<CellId, BoundingBox<3>>> &,
+                                                const std::vector<Point<3>> &, const unsigned int, const MPI_Comm);
 } // namespace valsalva::coupling

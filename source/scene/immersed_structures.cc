@@ -8,11 +8,8 @@
 #include <valsalva/structure/part_geometry.h>
 
 #include <deal.II/base/function_parser.h>
-#include <deal.II/boost_adaptors/bounding_box.h>
-#include <deal.II/boost_adaptors/point.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values_extractors.h>
-#include <deal.II/numerics/rtree.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <algorithm>
@@ -514,19 +511,16 @@ namespace valsalva
     std::vector<Point<dim>> owned;
     for (const auto &p : parts_)
       owned.insert(owned.end(), p->coupling->points().positions().begin(), p->coupling->points().positions().end());
-    const auto nearby = coupling::gather_points_in(coupling::cover_in_tree_order(cell_boxes, coupling::cover_boxes_per_rank),
-                                                   owned, coupling::first_and_total(owned.size(), fluid_.communicator()).first,
-                                                   fluid_.communicator());
-    const auto   tree = pack_rtree_of_indices(nearby.positions);
-    bool         any  = false;
-    unsigned int k    = 0;
+    const auto by_cell = coupling::points_in_cell_boxes(cell_boxes, owned,
+                                                        coupling::first_and_total(owned.size(), fluid_.communicator()).first,
+                                                        fluid_.communicator());
+    bool         any = false;
+    unsigned int k   = 0;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          const unsigned int        level = cell->level();
-          std::vector<unsigned int> found;
-          tree.query(boost::geometry::index::intersects(cell_boxes[k++].second), std::back_inserter(found));
-          if (!found.empty())
+          const unsigned int level = cell->level();
+          if (!by_cell.in_cell[k++].empty())
             {
               cell->clear_coarsen_flag();
               if (level < parameters_.band_level)

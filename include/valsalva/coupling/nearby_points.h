@@ -44,6 +44,20 @@ namespace valsalva::coupling
                                      const std::vector<dealii::Point<dim>> &owned, const unsigned int first_owned,
                                      const MPI_Comm comm);
 
+  template <int dim>
+  struct PointsByCell
+  {
+    NearbyPoints<dim>                      nearby;  ///< the points near this rank's cells
+    std::vector<std::vector<unsigned int>> in_cell; ///< in_cell[k]: indices into nearby, sorted
+  };
+
+  /// The points of all ranks inside each of this rank's @p cell_boxes (collective): covers the
+  /// boxes, gathers the points in the cover (gather_points_in) and sorts them into the boxes.
+  template <int dim>
+  PointsByCell<dim> points_in_cell_boxes(const std::vector<std::pair<dealii::CellId, dealii::BoundingBox<dim>>> &cell_boxes,
+                                         const std::vector<dealii::Point<dim>> &owned, const unsigned int first_owned,
+                                         const MPI_Comm comm);
+
   /// The global number of this rank's first point and the number of points of all ranks.
   std::pair<unsigned int, unsigned int> first_and_total(const unsigned int n_owned, const MPI_Comm comm);
 } // namespace valsalva::coupling

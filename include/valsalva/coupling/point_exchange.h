@@ -10,6 +10,7 @@
  */
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/partitioner.h>
+#include <deal.II/base/tensor.h>
 
 #include <map>
 #include <memory>
@@ -17,6 +18,26 @@
 
 namespace valsalva::coupling
 {
+  /// Per-point vectors (Points or Tensor<1, dim>) as dim doubles each, as the exchange sends them.
+  template <int dim, typename PointVector>
+  std::vector<double> flatten(const std::vector<PointVector> &values)
+  {
+    std::vector<double> flat(values.size() * dim);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      for (unsigned int d = 0; d < dim; ++d)
+        flat[k * dim + d] = values[k][d];
+    return flat;
+  }
+
+  /// The inverse of flatten() into @p values, which has one entry per dim doubles of @p flat.
+  template <int dim, typename PointVector>
+  void unflatten(const std::vector<double> &flat, std::vector<PointVector> &values)
+  {
+    for (std::size_t k = 0; k < values.size(); ++k)
+      for (unsigned int d = 0; d < dim; ++d)
+        values[k][d] = flat[k * dim + d];
+  }
+
   class PointExchange
   {
   public:
