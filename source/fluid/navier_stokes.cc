@@ -1,5 +1,6 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
+#include <valsalva/fluid/cell_terms.h>
 #include <valsalva/fluid/navier_stokes.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -8,6 +9,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/affine_constraints.templates.h> // the right-hand side lift into a block vector is not instantiated
 #include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
@@ -575,174 +577,69 @@ namespace valsalva::fluid
   } // namespace
 
   template <int dim>
-  void NavierStokes<dim>::assemble_system(const BlockVector &convecting, const Linearization linearization)
+  typename MomentumCellTerms<dim>::Coefficients NavierStokes<dim>::cell_coefficients() const
   {
-    system_matrix_ = 0;
-    system_rhs_    = 0;
-    const double rho   = parameters_.density;
-    const double mu    = parameters_.viscosity;
-    const double gamma = parameters_.grad_div;
-    const bool   transient = !steady_;
-    const double mass_coefficient = transient ? rho * bdf_alpha0_ / dt_ : 0.0;
-    // Right-hand side history of the BDF formula, as a multiple of u^n and u^{n-1}.
-    const double history_n   = transient ? (history_steps_ >= 1 && bdf_alpha0_ == 1.5 ? 2.0 : 1.0) / dt_ : 0.0;
-    const double history_nm1 = transient && bdf_alpha0_ == 1.5 ? -0.5 / dt_ : 0.0;
-
-    const unsigned int   degree = parameters_.velocity_degree;
-    const QGauss<dim>    quadrature(degree + 1);
-    const QGauss<dim - 1> face_quadrature(degree + 1);
-    FEValues<dim>     fe_values(*mapping_, fe_, quadrature,
-                            update_values | update_gradients | update_quadrature_points | update_JxW_values);
-    FEFaceValues<dim> fe_face_values(*mapping_, fe_, face_quadrature,
-                                     update_values | update_quadrature_points | update_normal_vectors |
-                                       update_JxW_values);
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
-
-    const unsigned int                   n = fe_.n_dofs_per_cell();
-    const unsigned int                   n_q = quadrature.size();
-    FullMatrix<double>                   cell_matrix(n, n);
-    Vector<double>                       cell_rhs(n);
-    std::vector<types::global_dof_index> dofs(n);
-    std::vector<unsigned int>            component(n);
-    std::vector<std::vector<unsigned int>> shapes_of(dim + 1); // the shape functions of each component
-    std::vector<unsigned int>              velocity_shapes;
-    for (unsigned int i = 0; i < n; ++i)
+    typename MomentumCellTerms<dim>::Coefficients c;
+    c.rho   = parameters_.density;
+    c.mu    = parameters_.viscosity;
+    c.gamma = parameters_.grad_div;
+    if (!steady_)
       {
-        component[i] = fe_.system_to_component_index(i).first;
-        shapes_of[component[i]].push_back(i);
-        if (component[i] < dim)
-          velocity_shapes.push_back(i);
+        c.mass = c.rho * bdf_alpha0_ / dt_;
+        // Right-hand side history of the BDF formula, as a multiple of u^n and u^{n-1}.
+        c.history_n   = (history_steps_ >= 1 && bdf_alpha0_ == 1.5 ? 2.0 : 1.0) / dt_;
+        c.history_nm1 = bdf_alpha0_ == 1.5 ? -0.5 / dt_ : 0.0;
       }
-    std::vector<double> convection_reaction(n);
+    return c;
+  }
 
-    // Shape data of the (primitive) system element as scalars: value and gradient of the one
-    // nonzero component of shape function k. The loops below use them instead of tensor-valued
-    // views, which is several times faster.
-    std::vector<double>         phi(n);
-    std::vector<Tensor<1, dim>> grad_phi(n);
-    std::vector<Tensor<1, dim>> w(n_q), u_n(n_q), u_nm1(n_q);
-    std::vector<Tensor<2, dim>> grad_w(n_q);
-    std::vector<double>         div_w(n_q);
-    std::vector<Tensor<1, dim>> w_face(face_quadrature.size());
-    Vector<double>              force_value(dim);
-    const bool convection = linearization != Linearization::none;
-    const bool newton     = linearization == Linearization::newton;
-    const bool body_force = !has_zero_body_force_;
-
-    for (const auto &cell : dof_handler_.active_cell_iterators())
-      if (cell->is_locally_owned())
+  template <int dim>
+  bool NavierStokes<dim>::add_boundary_terms(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                                             FEFaceValues<dim> &fe_face_values, const BlockVector *convecting,
+                                             const MomentumCellTerms<dim> &terms, FullMatrix<double> &velocity_matrix,
+                                             Vector<double> &cell_rhs) const
+  {
+    // Traction -P n and backflow stabilisation on traction / do-nothing boundaries.
+    const FEValuesExtractors::Vector velocities(0);
+    const auto                      &shapes   = terms.velocity_shapes();
+    const unsigned int               n_scalar = terms.n_scalar();
+    const unsigned int               n_q      = fe_face_values.n_quadrature_points;
+    std::vector<Tensor<1, dim>>      w_face(n_q);
+    bool                             matrix_changed = false;
+    for (const auto &face : cell->face_iterators())
+      if (face->at_boundary() && !boundary_conditions_[face->boundary_id()].is_dirichlet())
         {
-          fe_values.reinit(cell);
-          cell_matrix = 0;
-          cell_rhs    = 0;
-          if (convection)
-            {
-              fe_values[velocities].get_function_values(convecting, w);
-              fe_values[velocities].get_function_gradients(convecting, grad_w);
-              fe_values[velocities].get_function_divergences(convecting, div_w);
-            }
-          if (transient)
-            {
-              fe_values[velocities].get_function_values(solution_, u_n);
-              fe_values[velocities].get_function_values(old_solution_, u_nm1);
-            }
+          const auto &bc = boundary_conditions_[face->boundary_id()];
+          fe_face_values.reinit(cell, face);
+          const bool backflow = convecting != nullptr && bc.backflow_stabilization > 0;
+          if (backflow)
+            fe_face_values[velocities].get_function_values(*convecting, w_face);
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              const double JxW = fe_values.JxW(q);
-              for (unsigned int k = 0; k < n; ++k)
-                {
-                  phi[k]      = fe_values.shape_value(k, q);
-                  grad_phi[k] = fe_values.shape_grad(k, q);
-                }
-              Tensor<1, dim> rhs_vector;
-              if (body_force)
-                {
-                  body_force_->vector_value(fe_values.quadrature_point(q), force_value);
-                  for (unsigned int d = 0; d < dim; ++d)
-                    rhs_vector[d] = force_value[d];
-                }
-              if (transient)
-                rhs_vector += rho * (history_n * u_n[q] + history_nm1 * u_nm1[q]);
-              if (newton)
-                rhs_vector += rho * (grad_w[q] * w[q] + 0.5 * div_w[q] * w[q]);
-              const Tensor<1, dim> rho_w        = convection ? rho * w[q] : Tensor<1, dim>();
-              const double         reaction     = mass_coefficient + (convection ? 0.5 * rho * div_w[q] : 0.0);
-
-              // By components, so that the loops carry no branches: velocity rows (the
-              // convection-reaction part of a column is the same for every row), then the
-              // continuity rows.
-              for (const unsigned int j : velocity_shapes)
-                convection_reaction[j] = reaction * phi[j] + rho_w * grad_phi[j];
-              for (unsigned int ci = 0; ci < dim; ++ci)
-                for (const unsigned int i : shapes_of[ci])
+              const double          JxW    = fe_face_values.JxW(q);
+              const Tensor<1, dim> &normal = fe_face_values.normal_vector(q);
+              const double P = boundary_conditions_.traction_pressure(face->boundary_id(), fe_face_values.quadrature_point(q));
+              const double inflow = backflow ? std::min(w_face[q] * normal, 0.0) : 0.0;
+              for (unsigned int c = 0; c < dim; ++c)
+                for (unsigned int a = 0; a < n_scalar; ++a)
                   {
-                    const double         v            = phi[i] * JxW;
-                    const Tensor<1, dim> grad_v       = grad_phi[i] * JxW;
-                    const double         gamma_grad_v = gamma * grad_v[ci];
-                    double              *row          = &cell_matrix(i, 0); // FullMatrix rows are contiguous
-                    for (unsigned int cj = 0; cj < dim; ++cj)
-                      {
-                        if (ci == cj)
-                          for (const unsigned int j : shapes_of[cj])
-                            row[j] += gamma_grad_v * grad_phi[j][cj] + convection_reaction[j] * v +
-                                      mu * (grad_phi[j] * grad_v);
-                        else
-                          for (const unsigned int j : shapes_of[cj])
-                            row[j] += gamma_grad_v * grad_phi[j][cj];
-                        if (newton)
-                          for (const unsigned int j : shapes_of[cj])
-                            row[j] += rho * (grad_w[q][ci][cj] * phi[j] + 0.5 * grad_phi[j][cj] * w[q][ci]) * v;
-                      }
-                    for (const unsigned int j : shapes_of[dim]) // -p div v
-                      row[j] -= grad_v[ci] * phi[j];
-                    cell_rhs(i) += rhs_vector[ci] * v;
+                    const unsigned int k  = c * n_scalar + a;
+                    const double       vi = fe_face_values.shape_value(shapes[k], q);
+                    cell_rhs(shapes[k]) -= P * normal[c] * vi * JxW;
+                    if (inflow < 0)
+                      for (unsigned int l = c * n_scalar; l < (c + 1) * n_scalar; ++l)
+                        velocity_matrix(k, l) -= 0.5 * bc.backflow_stabilization * parameters_.density * inflow * vi *
+                                                 fe_face_values.shape_value(shapes[l], q) * JxW;
                   }
-              for (const unsigned int i : shapes_of[dim]) // continuity row: -q div u
-                {
-                  const double q_JxW = phi[i] * JxW;
-                  double      *row   = &cell_matrix(i, 0);
-                  for (unsigned int cj = 0; cj < dim; ++cj)
-                    for (const unsigned int j : shapes_of[cj])
-                      row[j] -= q_JxW * grad_phi[j][cj];
-                }
+              matrix_changed = matrix_changed || inflow < 0;
             }
-
-          // Traction -P n and backflow stabilisation on traction / do-nothing boundaries.
-          for (const auto &face : cell->face_iterators())
-            if (face->at_boundary() && !boundary_conditions_[face->boundary_id()].is_dirichlet())
-              {
-                const auto  &bc = boundary_conditions_[face->boundary_id()];
-                fe_face_values.reinit(cell, face);
-                const bool backflow = convection && bc.backflow_stabilization > 0;
-                if (backflow)
-                  fe_face_values[velocities].get_function_values(convecting, w_face);
-                for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-                  {
-                    const double          JxW    = fe_face_values.JxW(q);
-                    const Tensor<1, dim> &normal = fe_face_values.normal_vector(q);
-                    const double P = boundary_conditions_.traction_pressure(face->boundary_id(),
-                                                                            fe_face_values.quadrature_point(q));
-                    const double inflow = backflow ? std::min(w_face[q] * normal, 0.0) : 0.0;
-                    for (unsigned int i = 0; i < n; ++i)
-                      if (component[i] < dim)
-                        {
-                          const double vi = fe_face_values.shape_value(i, q);
-                          cell_rhs(i) -= P * normal[component[i]] * vi * JxW;
-                          if (inflow < 0)
-                            for (unsigned int j = 0; j < n; ++j)
-                              if (component[j] == component[i])
-                                cell_matrix(i, j) -= 0.5 * bc.backflow_stabilization * rho * inflow * vi *
-                                                     fe_face_values.shape_value(j, q) * JxW;
-                        }
-                  }
-              }
-          cell->get_dof_indices(dofs);
-          constraints_.distribute_local_to_global(cell_matrix, cell_rhs, dofs, system_matrix_, system_rhs_);
         }
-    system_matrix_.compress(VectorOperation::add);
-    system_rhs_.compress(VectorOperation::add);
+    return matrix_changed;
+  }
 
+  template <int dim>
+  void NavierStokes<dim>::add_external_force()
+  {
     // Forces of other effects, assembled with hanging-node constraints; Dirichlet rows keep
     // their prescribed values.
     if (external_force_.l2_norm() > 0)
@@ -750,6 +647,133 @@ namespace valsalva::fluid
         if (!constraints_.is_constrained(i))
           system_rhs_.block(0)(i) += external_force_(i);
     system_rhs_.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::assemble_system(const BlockVector &convecting, const Linearization linearization)
+  {
+    // Everything anew (steady solves): the time steps' constant terms are no longer in the matrix.
+    constant_terms_valid_ = false;
+    system_matrix_        = 0;
+    system_rhs_           = 0;
+    const bool transient  = !steady_;
+    const bool convection = linearization != Linearization::none;
+    const bool newton     = linearization == Linearization::newton;
+
+    const unsigned int     degree = parameters_.velocity_degree;
+    MomentumCellTerms<dim> terms(*mapping_, fe_, QGauss<dim>(degree + 1), cell_coefficients());
+    FEFaceValues<dim>      fe_face_values(*mapping_, fe_, QGauss<dim - 1>(degree + 1),
+                                     update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
+    const unsigned int                   n = fe_.n_dofs_per_cell(), n_velocity = terms.velocity_shapes().size();
+    FullMatrix<double>                   cell_matrix(n, n), velocity_matrix(n_velocity, n_velocity);
+    Vector<double>                       cell_rhs(n);
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          terms.reinit(cell, convection ? &convecting : nullptr, transient ? &solution_ : nullptr,
+                       transient ? &old_solution_ : nullptr);
+          cell_matrix     = 0;
+          velocity_matrix = 0;
+          cell_rhs        = 0;
+          terms.add_constant(cell_matrix);
+          if (convection)
+            terms.add_convection(velocity_matrix);
+          if (newton)
+            terms.add_newton(cell_matrix);
+          terms.add_rhs(cell_rhs, has_zero_body_force_ ? nullptr : body_force_.get(), newton);
+          add_boundary_terms(cell, fe_face_values, convection ? &convecting : nullptr, terms, velocity_matrix, cell_rhs);
+          terms.add_velocity_part(velocity_matrix, cell_matrix);
+          cell->get_dof_indices(dofs);
+          constraints_.distribute_local_to_global(cell_matrix, cell_rhs, dofs, system_matrix_, system_rhs_);
+        }
+    system_matrix_.compress(VectorOperation::add);
+    system_rhs_.compress(VectorOperation::add);
+    add_external_force();
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::assemble_constant_terms(MomentumCellTerms<dim> &terms)
+  {
+    system_matrix_ = 0;
+    const unsigned int                   n = fe_.n_dofs_per_cell();
+    FullMatrix<double>                   cell_matrix(n, n);
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          terms.reinit(cell, nullptr, nullptr, nullptr);
+          cell_matrix = 0;
+          terms.add_constant(cell_matrix);
+          cell->get_dof_indices(dofs);
+          constraints_.distribute_local_to_global(cell_matrix, dofs, system_matrix_);
+        }
+    system_matrix_.compress(VectorOperation::add);
+    constant_velocity_block_.copy_from(system_matrix_.block(0, 0));
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::assemble_time_step(const BlockVector &convecting, const bool convection)
+  {
+    const auto             coefficients = cell_coefficients();
+    const unsigned int     degree       = parameters_.velocity_degree;
+    MomentumCellTerms<dim> terms(*mapping_, fe_, QGauss<dim>(degree + 1), coefficients);
+    // The constant terms change with the mesh and the time step only (the matrix structure of
+    // the constraints is the same at every step; only their values change).
+    if (!constant_terms_valid_ || coefficients.mass != constant_terms_mass_)
+      {
+        assemble_constant_terms(terms);
+        constant_terms_valid_ = true;
+        constant_terms_mass_  = coefficients.mass;
+      }
+    else
+      system_matrix_.block(0, 0).copy_from(constant_velocity_block_);
+    system_rhs_ = 0;
+
+    FEFaceValues<dim> fe_face_values(*mapping_, fe_, QGauss<dim - 1>(degree + 1),
+                                     update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
+    const auto                          &velocity_shapes = terms.velocity_shapes();
+    const unsigned int                   n = fe_.n_dofs_per_cell(), n_velocity = velocity_shapes.size();
+    FullMatrix<double>                   cell_matrix(n, n), velocity_matrix(n_velocity, n_velocity);
+    Vector<double>                       cell_rhs(n);
+    std::vector<types::global_dof_index> dofs(n), velocity_dofs(n_velocity);
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          terms.reinit(cell, convection ? &convecting : nullptr, &solution_, &old_solution_);
+          velocity_matrix = 0;
+          cell_rhs        = 0;
+          if (convection)
+            terms.add_convection(velocity_matrix);
+          terms.add_rhs(cell_rhs, has_zero_body_force_ ? nullptr : body_force_.get(), false);
+          const bool backflow =
+            add_boundary_terms(cell, fe_face_values, convection ? &convecting : nullptr, terms, velocity_matrix, cell_rhs);
+          cell->get_dof_indices(dofs);
+          for (unsigned int k = 0; k < n_velocity; ++k)
+            velocity_dofs[k] = dofs[velocity_shapes[k]];
+          // Velocity DoFs come first in the numbering: their block's indices are the DoFs'.
+          if (convection || backflow)
+            constraints_.distribute_local_to_global(velocity_matrix, velocity_dofs, system_matrix_.block(0, 0));
+          // Prescribed (inhomogeneous) values enter the right-hand side through the whole cell
+          // matrix, needed only on the cells that carry them.
+          if (std::any_of(dofs.begin(), dofs.end(), [&](const auto i) { return constraints_.is_inhomogeneously_constrained(i); }))
+            {
+              cell_matrix = 0;
+              terms.add_constant(cell_matrix);
+              terms.add_velocity_part(velocity_matrix, cell_matrix);
+              constraints_.distribute_local_to_global(cell_rhs, dofs, system_rhs_, cell_matrix);
+            }
+          else
+            constraints_.distribute_local_to_global(cell_rhs, dofs, system_rhs_);
+        }
+    system_matrix_.compress(VectorOperation::add);
+    system_rhs_.compress(VectorOperation::add);
+    // A prescribed row reads diagonal * u_i = diagonal * value, so that the solve keeps the value.
+    for (const auto i : owned_partitioning_[0])
+      if (constraints_.is_inhomogeneously_constrained(i))
+        system_rhs_.block(0)(i) = system_matrix_.block(0, 0).diag_element(i) * constraints_.get_inhomogeneity(i);
+    system_rhs_.compress(VectorOperation::insert);
+    add_external_force();
   }
 
   template <int dim>
@@ -915,7 +939,7 @@ namespace valsalva::fluid
       }
     BlockVector convecting(owned_partitioning_, relevant_partitioning_, communicator());
     convecting = extrapolated;
-    assemble_system(convecting, parameters_.stokes ? Linearization::none : Linearization::oseen);
+    assemble_time_step(convecting, !parameters_.stokes);
 
     const LinearSolveInfo info = solve_linear(extrapolated, constraints_, 0.0);
     older_solution_ = old_solution_;
@@ -950,6 +974,8 @@ namespace valsalva::fluid
     SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant_dofs_);
     system_matrix_.clear();
     system_matrix_.reinit(owned_partitioning_, dsp, comm);
+    constant_velocity_block_.clear();
+    constant_terms_valid_ = false;
   }
 
   template <int dim>
@@ -1145,53 +1171,57 @@ namespace valsalva::fluid
     Vector<double>              f(dim);
     std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
 
-    for (unsigned int k = 0; k < dim; ++k)
-      {
-        // The lifted unit vector e_k: 1 at the k-th velocity DoFs on boundary id, 0 elsewhere.
-        ComponentMask mask(dim + 1, false);
-        mask.set(k, true);
-        const IndexSet on_boundary = DoFTools::extract_boundary_dofs(dof_handler_, mask, {id});
-        BlockVector    lift(owned_partitioning_, communicator());
-        for (const auto i : on_boundary)
-          if (dof_handler_.locally_owned_dofs().is_element(i))
-            lift(i) = 1.0;
-        lift.compress(VectorOperation::insert);
-        hanging_node_constraints_.distribute(lift);
-        BlockVector lift_ghosted(owned_partitioning_, relevant_partitioning_, communicator());
-        lift_ghosted = lift;
+    // The lifted unit vectors e_k: e_k s with s = 1 at the DoFs on boundary id, 0 elsewhere
+    // (the same scalar s for every component k; taken from component 0).
+    ComponentMask mask(dim + 1, false);
+    mask.set(0, true);
+    const IndexSet on_boundary = DoFTools::extract_boundary_dofs(dof_handler_, mask, {id});
+    BlockVector    lift(owned_partitioning_, communicator());
+    for (const auto i : on_boundary)
+      if (dof_handler_.locally_owned_dofs().is_element(i))
+        lift(i) = 1.0;
+    lift.compress(VectorOperation::insert);
+    hanging_node_constraints_.distribute(lift);
+    BlockVector lift_ghosted(owned_partitioning_, relevant_partitioning_, communicator());
+    lift_ghosted = lift;
 
-        double residual = 0;
-        for (const auto &cell : dof_handler_.active_cell_iterators())
-          if (cell->is_locally_owned() && cell->at_boundary())
+    Tensor<1, dim> residual;
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->at_boundary())
+        {
+          cell->get_dof_indices(dofs);
+          if (std::none_of(dofs.begin(), dofs.end(), [&](const auto i) { return lift_ghosted(i) != 0; }))
+            continue;
+          fe_values.reinit(cell);
+          v.evaluate(fe_values, lift_ghosted);
+          u.evaluate(fe_values, solution_);
+          u_n.evaluate(fe_values, old_solution_);
+          u_nm1.evaluate(fe_values, older_solution_);
+          fe_values[pressure].get_function_values(solution_, p);
+          for (unsigned int q = 0; q < n_q; ++q)
             {
-              cell->get_dof_indices(dofs);
-              if (std::none_of(dofs.begin(), dofs.end(), [&](const auto i) { return lift_ghosted(i) != 0; }))
-                continue;
-              fe_values.reinit(cell);
-              v.evaluate(fe_values, lift_ghosted);
-              u.evaluate(fe_values, solution_);
-              u_n.evaluate(fe_values, old_solution_);
-              u_nm1.evaluate(fe_values, older_solution_);
-              fe_values[pressure].get_function_values(solution_, p);
-              for (unsigned int q = 0; q < n_q; ++q)
+              Tensor<1, dim> r = rho * (a0 * u.value[q] - h_n * u_n.value[q] - h_nm1 * u_nm1.value[q]);
+              if (!has_zero_body_force_)
                 {
                   body_force_->vector_value(fe_values.quadrature_point(q), f);
-                  Tensor<1, dim> r = rho * (a0 * u.value[q] - h_n * u_n.value[q] - h_nm1 * u_nm1.value[q]);
                   for (unsigned int d = 0; d < dim; ++d)
                     r[d] -= f[d];
-                  if (!parameters_.stokes)
-                    {
-                      const Tensor<1, dim> w      = w_self * u.value[q] + w_n * u_n.value[q] + w_nm1 * u_nm1.value[q];
-                      const double         div_w  = w_self * u.divergence[q] + w_n * u_n.divergence[q] + w_nm1 * u_nm1.divergence[q];
-                      r += rho * (u.gradient[q] * w + 0.5 * div_w * u.value[q]);
-                    }
-                  const double a = r * v.value[q] + mu * scalar_product(u.gradient[q], v.gradient[q]) +
-                                   gamma * u.divergence[q] * v.divergence[q] - p[q] * v.divergence[q];
-                  residual += a * fe_values.JxW(q);
                 }
+              if (!parameters_.stokes)
+                {
+                  const Tensor<1, dim> w      = w_self * u.value[q] + w_n * u_n.value[q] + w_nm1 * u_nm1.value[q];
+                  const double         div_w  = w_self * u.divergence[q] + w_n * u_n.divergence[q] + w_nm1 * u_nm1.divergence[q];
+                  r += rho * (u.gradient[q] * w + 0.5 * div_w * u.value[q]);
+                }
+              const double          s      = v.value[q][0];
+              const Tensor<1, dim> &grad_s = v.gradient[q][0];
+              // (r, e_k s) + mu (grad u, e_k grad s) + (gamma div u - p) d_k s, for each k
+              const Tensor<1, dim> a = r * s + mu * (u.gradient[q] * grad_s) + (gamma * u.divergence[q] - p[q]) * grad_s;
+              residual += a * fe_values.JxW(q);
             }
-        force[k] = -Utilities::MPI::sum(residual, communicator());
-      }
+        }
+    for (unsigned int k = 0; k < dim; ++k)
+      force[k] = -Utilities::MPI::sum(residual[k], communicator());
     return force;
   }
 

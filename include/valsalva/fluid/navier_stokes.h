@@ -15,6 +15,7 @@
  * iteration counts stay bounded as h and dt shrink.
  */
 #include <valsalva/fluid/boundary_conditions.h>
+#include <valsalva/fluid/cell_terms.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
@@ -164,7 +165,22 @@ namespace valsalva::fluid
     /// A new velocity-block preconditioner for the current matrix; @p robust: AMG with exact
     /// local smoothing instead of ILU(0).
     void rebuild_velocity_preconditioner(const bool robust);
+    /// The whole system anew (steady solves).
     void assemble_system(const BlockVector &convecting, const Linearization linearization);
+    /// A time step's system: the constant terms (assembled again only when the mesh or the time
+    /// step changed) plus the convection with @p convecting, and the right-hand side.
+    void assemble_time_step(const BlockVector &convecting, const bool convection);
+    /// The constant terms alone (with @p terms) into system_matrix_, and a copy of its velocity block.
+    void assemble_constant_terms(MomentumCellTerms<dim> &terms);
+    typename MomentumCellTerms<dim>::Coefficients cell_coefficients() const;
+    /// Traction and backflow terms of @p cell's faces on traction / do-nothing boundaries;
+    /// returns whether @p velocity_matrix got backflow entries.
+    bool add_boundary_terms(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                            dealii::FEFaceValues<dim> &fe_face_values, const BlockVector *convecting,
+                            const MomentumCellTerms<dim> &terms, dealii::FullMatrix<double> &velocity_matrix,
+                            dealii::Vector<double> &cell_rhs) const;
+    /// Adds the forces of other effects to system_rhs_ (not on constrained rows).
+    void add_external_force();
     void assemble_pressure_operators();
     /// b with b.u = int u.n over boundary @p id, condensed with the constraints.
     dealii::TrilinosWrappers::MPI::Vector assemble_flux_functional(const dealii::types::boundary_id id) const;
@@ -198,6 +214,10 @@ namespace valsalva::fluid
     bool                              pressure_defined_up_to_constant_ = false;
 
     BlockMatrix system_matrix_;
+    /// The velocity block of the constant terms (time steps add the convection to a copy).
+    dealii::TrilinosWrappers::SparseMatrix constant_velocity_block_;
+    bool                                   constant_terms_valid_ = false;
+    double                                 constant_terms_mass_  = 0; ///< rho alpha0 / dt they were assembled with
     BlockMatrix pressure_mass_;
     BlockMatrix pressure_laplace_;
     BlockVector system_rhs_;
