@@ -15,14 +15,14 @@ namespace valsalva::fluid
     , n_q_(quadrature.size())
     , n_scalar_(fe.base_element(0).n_dofs_per_cell())
     , shapes_of_(dim + 1)
+    , dofs_(n_)
+    , local_values_(n_)
     , phi_(n_q_, n_)
     , grad_phi_(n_q_, n_)
     , w_(n_q_)
-    , u_n_(n_q_)
-    , u_nm1_(n_q_)
+    , history_(n_q_)
     , grad_w_(n_q_)
     , div_w_(n_q_)
-    , scalar_block_(n_scalar_, n_scalar_)
     , convection_reaction_(n_scalar_)
   {
     for (unsigned int c = 0; c < dim; ++c)
@@ -35,36 +35,54 @@ namespace valsalva::fluid
         else
           shapes_of_[dim].push_back(i);
       }
-    for (unsigned int c = 0; c < dim; ++c)
-      velocity_shapes_.insert(velocity_shapes_.end(), shapes_of_[c].begin(), shapes_of_[c].end());
   }
 
   template <int dim>
   void MomentumCellTerms<dim>::reinit(const typename DoFHandler<dim>::active_cell_iterator &cell,
                                       const TrilinosWrappers::MPI::BlockVector              *convecting,
-                                      const TrilinosWrappers::MPI::BlockVector              *u_n,
-                                      const TrilinosWrappers::MPI::BlockVector              *u_nm1)
+                                      const TrilinosWrappers::MPI::BlockVector              *history)
   {
     fe_values_.reinit(cell);
+    cell->get_dof_indices(dofs_);
     for (unsigned int q = 0; q < n_q_; ++q)
       for (unsigned int k = 0; k < n_; ++k)
         {
           phi_(q, k)      = fe_values_.shape_value(k, q);
           grad_phi_(q, k) = fe_values_.shape_grad(k, q);
         }
-    const FEValuesExtractors::Vector velocities(0);
+    // Each field's DoF values once (FEValues views would read them once per quantity).
+    auto read = [&](const TrilinosWrappers::MPI::BlockVector &vector) {
+      for (unsigned int k = 0; k < n_; ++k)
+        local_values_[k] = vector(dofs_[k]);
+    };
     has_convecting_ = convecting != nullptr;
     if (has_convecting_)
       {
-        fe_values_[velocities].get_function_values(*convecting, w_);
-        fe_values_[velocities].get_function_gradients(*convecting, grad_w_);
-        fe_values_[velocities].get_function_divergences(*convecting, div_w_);
+        read(*convecting);
+        for (unsigned int q = 0; q < n_q_; ++q)
+          {
+            w_[q]      = Tensor<1, dim>();
+            grad_w_[q] = Tensor<2, dim>();
+            for (unsigned int c = 0; c < dim; ++c)
+              for (const unsigned int i : shapes_of_[c])
+                {
+                  w_[q][c] += local_values_[i] * phi_(q, i);
+                  grad_w_[q][c] += local_values_[i] * grad_phi_(q, i);
+                }
+            div_w_[q] = trace(grad_w_[q]);
+          }
       }
-    has_history_ = u_n != nullptr;
+    has_history_ = history != nullptr;
     if (has_history_)
       {
-        fe_values_[velocities].get_function_values(*u_n, u_n_);
-        fe_values_[velocities].get_function_values(*u_nm1, u_nm1_);
+        read(*history);
+        for (unsigned int q = 0; q < n_q_; ++q)
+          {
+            history_[q] = Tensor<1, dim>();
+            for (unsigned int c = 0; c < dim; ++c)
+              for (const unsigned int i : shapes_of_[c])
+                history_[q][c] += local_values_[i] * phi_(q, i);
+          }
       }
   }
 
@@ -102,12 +120,11 @@ namespace valsalva::fluid
   }
 
   template <int dim>
-  void MomentumCellTerms<dim>::add_convection(FullMatrix<double> &velocity_matrix) const
+  void MomentumCellTerms<dim>::add_convection(FullMatrix<double> &scalar_block) const
   {
     Assert(has_convecting_, ExcMessage("add_convection needs the convecting velocity in reinit()"));
     const double rho    = coefficients_.rho;
     const auto  &shapes = shapes_of_[0]; // the scalar base functions, through component 0
-    scalar_block_       = 0;
     for (unsigned int q = 0; q < n_q_; ++q)
       {
         const double         JxW      = fe_values_.JxW(q);
@@ -118,15 +135,11 @@ namespace valsalva::fluid
         for (unsigned int a = 0; a < n_scalar_; ++a)
           {
             const double v   = phi_(q, shapes[a]) * JxW;
-            double      *row = &scalar_block_(a, 0);
+            double      *row = &scalar_block(a, 0);
             for (unsigned int b = 0; b < n_scalar_; ++b)
               row[b] += convection_reaction_[b] * v;
           }
       }
-    for (unsigned int c = 0; c < dim; ++c)
-      for (unsigned int a = 0; a < n_scalar_; ++a)
-        for (unsigned int b = 0; b < n_scalar_; ++b)
-          velocity_matrix(c * n_scalar_ + a, c * n_scalar_ + b) += scalar_block_(a, b);
   }
 
   template <int dim>
@@ -164,7 +177,7 @@ namespace valsalva::fluid
               f[d] = force[d];
           }
         if (has_history_)
-          f += rho * (coefficients_.history_n * u_n_[q] + coefficients_.history_nm1 * u_nm1_[q]);
+          f += rho * history_[q];
         if (newton)
           f += rho * (grad_w_[q] * w_[q] + 0.5 * div_w_[q] * w_[q]);
         const double JxW = fe_values_.JxW(q);
@@ -175,12 +188,12 @@ namespace valsalva::fluid
   }
 
   template <int dim>
-  void MomentumCellTerms<dim>::add_velocity_part(const FullMatrix<double> &velocity_matrix,
-                                                 FullMatrix<double>       &matrix) const
+  void MomentumCellTerms<dim>::add_to_components(const FullMatrix<double> &scalar_block, FullMatrix<double> &matrix) const
   {
-    for (unsigned int k = 0; k < velocity_shapes_.size(); ++k)
-      for (unsigned int l = 0; l < velocity_shapes_.size(); ++l)
-        matrix(velocity_shapes_[k], velocity_shapes_[l]) += velocity_matrix(k, l);
+    for (unsigned int c = 0; c < dim; ++c)
+      for (unsigned int a = 0; a < n_scalar_; ++a)
+        for (unsigned int b = 0; b < n_scalar_; ++b)
+          matrix(shapes_of_[c][a], shapes_of_[c][b]) += scalar_block(a, b);
   }
 
   template class MomentumCellTerms<2>;

@@ -584,24 +584,38 @@ namespace valsalva::fluid
     c.mu    = parameters_.viscosity;
     c.gamma = parameters_.grad_div;
     if (!steady_)
-      {
-        c.mass = c.rho * bdf_alpha0_ / dt_;
-        // Right-hand side history of the BDF formula, as a multiple of u^n and u^{n-1}.
-        c.history_n   = (history_steps_ >= 1 && bdf_alpha0_ == 1.5 ? 2.0 : 1.0) / dt_;
-        c.history_nm1 = bdf_alpha0_ == 1.5 ? -0.5 / dt_ : 0.0;
-      }
+      c.mass = c.rho * bdf_alpha0_ / dt_;
     return c;
+  }
+
+  template <int dim>
+  BlockVector NavierStokes<dim>::bdf_history() const
+  {
+    // du/dt ~ alpha0/dt u - h: h = u^n / dt (BDF1) or (2 u^n - u^{n-1} / 2) / dt (BDF2).
+    const bool  bdf2 = history_steps_ >= 1 && bdf_alpha0_ == 1.5;
+    BlockVector owned(owned_partitioning_, communicator()), old_owned(owned_partitioning_, communicator());
+    owned = solution_;
+    owned *= (bdf2 ? 2.0 : 1.0) / dt_;
+    if (bdf2)
+      {
+        old_owned = old_solution_;
+        owned.add(-0.5 / dt_, old_owned);
+      }
+    BlockVector history(owned_partitioning_, relevant_partitioning_, communicator());
+    history = owned;
+    return history;
   }
 
   template <int dim>
   bool NavierStokes<dim>::add_boundary_terms(const typename DoFHandler<dim>::active_cell_iterator &cell,
                                              FEFaceValues<dim> &fe_face_values, const BlockVector *convecting,
-                                             const MomentumCellTerms<dim> &terms, FullMatrix<double> &velocity_matrix,
+                                             const MomentumCellTerms<dim> &terms, FullMatrix<double> &scalar_block,
                                              Vector<double> &cell_rhs) const
   {
-    // Traction -P n and backflow stabilisation on traction / do-nothing boundaries.
+    // Traction -P n and backflow stabilisation on traction / do-nothing boundaries. The
+    // backflow term is the same for every velocity component: it goes into the scalar block.
     const FEValuesExtractors::Vector velocities(0);
-    const auto                      &shapes   = terms.velocity_shapes();
+    const auto                      &shapes   = terms.component_shapes(0);
     const unsigned int               n_scalar = terms.n_scalar();
     const unsigned int               n_q      = fe_face_values.n_quadrature_points;
     std::vector<Tensor<1, dim>>      w_face(n_q);
@@ -619,19 +633,19 @@ namespace valsalva::fluid
               const double          JxW    = fe_face_values.JxW(q);
               const Tensor<1, dim> &normal = fe_face_values.normal_vector(q);
               const double P = boundary_conditions_.traction_pressure(face->boundary_id(), fe_face_values.quadrature_point(q));
-              const double inflow = backflow ? std::min(w_face[q] * normal, 0.0) : 0.0;
               for (unsigned int c = 0; c < dim; ++c)
-                for (unsigned int a = 0; a < n_scalar; ++a)
-                  {
-                    const unsigned int k  = c * n_scalar + a;
-                    const double       vi = fe_face_values.shape_value(shapes[k], q);
-                    cell_rhs(shapes[k]) -= P * normal[c] * vi * JxW;
-                    if (inflow < 0)
-                      for (unsigned int l = c * n_scalar; l < (c + 1) * n_scalar; ++l)
-                        velocity_matrix(k, l) -= 0.5 * bc.backflow_stabilization * parameters_.density * inflow * vi *
-                                                 fe_face_values.shape_value(shapes[l], q) * JxW;
-                  }
-              matrix_changed = matrix_changed || inflow < 0;
+                for (const unsigned int i : terms.component_shapes(c))
+                  cell_rhs(i) -= P * normal[c] * fe_face_values.shape_value(i, q) * JxW;
+              const double inflow = backflow ? std::min(w_face[q] * normal, 0.0) : 0.0;
+              if (inflow < 0)
+                {
+                  matrix_changed     = true;
+                  const double scale = -0.5 * bc.backflow_stabilization * parameters_.density * inflow * JxW;
+                  for (unsigned int a = 0; a < n_scalar; ++a)
+                    for (unsigned int b = 0; b < n_scalar; ++b)
+                      scalar_block(a, b) +=
+                        scale * fe_face_values.shape_value(shapes[a], q) * fe_face_values.shape_value(shapes[b], q);
+                }
             }
         }
     return matrix_changed;
@@ -664,28 +678,26 @@ namespace valsalva::fluid
     MomentumCellTerms<dim> terms(*mapping_, fe_, QGauss<dim>(degree + 1), cell_coefficients());
     FEFaceValues<dim>      fe_face_values(*mapping_, fe_, QGauss<dim - 1>(degree + 1),
                                      update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
-    const unsigned int                   n = fe_.n_dofs_per_cell(), n_velocity = terms.velocity_shapes().size();
-    FullMatrix<double>                   cell_matrix(n, n), velocity_matrix(n_velocity, n_velocity);
-    Vector<double>                       cell_rhs(n);
-    std::vector<types::global_dof_index> dofs(n);
+    const BlockVector  history = transient ? bdf_history() : BlockVector();
+    const unsigned int n       = fe_.n_dofs_per_cell();
+    FullMatrix<double> cell_matrix(n, n), scalar_block(terms.n_scalar(), terms.n_scalar());
+    Vector<double>     cell_rhs(n);
     for (const auto &cell : dof_handler_.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          terms.reinit(cell, convection ? &convecting : nullptr, transient ? &solution_ : nullptr,
-                       transient ? &old_solution_ : nullptr);
-          cell_matrix     = 0;
-          velocity_matrix = 0;
-          cell_rhs        = 0;
+          terms.reinit(cell, convection ? &convecting : nullptr, transient ? &history : nullptr);
+          cell_matrix  = 0;
+          scalar_block = 0;
+          cell_rhs     = 0;
           terms.add_constant(cell_matrix);
           if (convection)
-            terms.add_convection(velocity_matrix);
+            terms.add_convection(scalar_block);
           if (newton)
             terms.add_newton(cell_matrix);
           terms.add_rhs(cell_rhs, has_zero_body_force_ ? nullptr : body_force_.get(), newton);
-          add_boundary_terms(cell, fe_face_values, convection ? &convecting : nullptr, terms, velocity_matrix, cell_rhs);
-          terms.add_velocity_part(velocity_matrix, cell_matrix);
-          cell->get_dof_indices(dofs);
-          constraints_.distribute_local_to_global(cell_matrix, cell_rhs, dofs, system_matrix_, system_rhs_);
+          add_boundary_terms(cell, fe_face_values, convection ? &convecting : nullptr, terms, scalar_block, cell_rhs);
+          terms.add_to_components(scalar_block, cell_matrix);
+          constraints_.distribute_local_to_global(cell_matrix, cell_rhs, terms.dof_indices(), system_matrix_, system_rhs_);
         }
     system_matrix_.compress(VectorOperation::add);
     system_rhs_.compress(VectorOperation::add);
@@ -696,17 +708,15 @@ namespace valsalva::fluid
   void NavierStokes<dim>::assemble_constant_terms(MomentumCellTerms<dim> &terms)
   {
     system_matrix_ = 0;
-    const unsigned int                   n = fe_.n_dofs_per_cell();
-    FullMatrix<double>                   cell_matrix(n, n);
-    std::vector<types::global_dof_index> dofs(n);
+    const unsigned int n = fe_.n_dofs_per_cell();
+    FullMatrix<double> cell_matrix(n, n);
     for (const auto &cell : dof_handler_.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          terms.reinit(cell, nullptr, nullptr, nullptr);
+          terms.reinit(cell, nullptr, nullptr);
           cell_matrix = 0;
           terms.add_constant(cell_matrix);
-          cell->get_dof_indices(dofs);
-          constraints_.distribute_local_to_global(cell_matrix, dofs, system_matrix_);
+          constraints_.distribute_local_to_global(cell_matrix, terms.dof_indices(), system_matrix_);
         }
     system_matrix_.compress(VectorOperation::add);
     constant_velocity_block_.copy_from(system_matrix_.block(0, 0));
@@ -732,35 +742,39 @@ namespace valsalva::fluid
 
     FEFaceValues<dim> fe_face_values(*mapping_, fe_, QGauss<dim - 1>(degree + 1),
                                      update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
-    const auto                          &velocity_shapes = terms.velocity_shapes();
-    const unsigned int                   n = fe_.n_dofs_per_cell(), n_velocity = velocity_shapes.size();
-    FullMatrix<double>                   cell_matrix(n, n), velocity_matrix(n_velocity, n_velocity);
+    const BlockVector                    history = bdf_history();
+    const unsigned int                   n = fe_.n_dofs_per_cell(), n_scalar = terms.n_scalar();
+    FullMatrix<double>                   cell_matrix(n, n), scalar_block(n_scalar, n_scalar);
     Vector<double>                       cell_rhs(n);
-    std::vector<types::global_dof_index> dofs(n), velocity_dofs(n_velocity);
+    std::vector<types::global_dof_index> component_dofs(n_scalar);
     for (const auto &cell : dof_handler_.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          terms.reinit(cell, convection ? &convecting : nullptr, &solution_, &old_solution_);
-          velocity_matrix = 0;
-          cell_rhs        = 0;
+          terms.reinit(cell, convection ? &convecting : nullptr, &history);
+          const auto &dofs = terms.dof_indices();
+          scalar_block     = 0;
+          cell_rhs         = 0;
           if (convection)
-            terms.add_convection(velocity_matrix);
+            terms.add_convection(scalar_block);
           terms.add_rhs(cell_rhs, has_zero_body_force_ ? nullptr : body_force_.get(), false);
           const bool backflow =
-            add_boundary_terms(cell, fe_face_values, convection ? &convecting : nullptr, terms, velocity_matrix, cell_rhs);
-          cell->get_dof_indices(dofs);
-          for (unsigned int k = 0; k < n_velocity; ++k)
-            velocity_dofs[k] = dofs[velocity_shapes[k]];
-          // Velocity DoFs come first in the numbering: their block's indices are the DoFs'.
+            add_boundary_terms(cell, fe_face_values, convection ? &convecting : nullptr, terms, scalar_block, cell_rhs);
+          // The same block for each component (velocity DoFs come first in the numbering: the
+          // velocity block's indices are the DoFs').
           if (convection || backflow)
-            constraints_.distribute_local_to_global(velocity_matrix, velocity_dofs, system_matrix_.block(0, 0));
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                for (unsigned int a = 0; a < n_scalar; ++a)
+                  component_dofs[a] = dofs[terms.component_shapes(c)[a]];
+                constraints_.distribute_local_to_global(scalar_block, component_dofs, system_matrix_.block(0, 0));
+              }
           // Prescribed (inhomogeneous) values enter the right-hand side through the whole cell
           // matrix, needed only on the cells that carry them.
           if (std::any_of(dofs.begin(), dofs.end(), [&](const auto i) { return constraints_.is_inhomogeneously_constrained(i); }))
             {
               cell_matrix = 0;
               terms.add_constant(cell_matrix);
-              terms.add_velocity_part(velocity_matrix, cell_matrix);
+              terms.add_to_components(scalar_block, cell_matrix);
               constraints_.distribute_local_to_global(cell_rhs, dofs, system_rhs_, cell_matrix);
             }
           else

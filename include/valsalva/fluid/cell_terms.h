@@ -4,11 +4,11 @@
  * - constant: mass (rho alpha0 / dt), viscous, grad-div and the pressure coupling. They change
  *   only with the mesh or the time step, so a time step assembles them once;
  * - convection (Oseen, skew-symmetric form rho (w.grad) u + rho/2 (div w) u): the same scalar
- *   block for every velocity component, so it is computed once per cell as a matrix of the
- *   scalar shape functions and copied to the components;
+ *   block for every velocity component, so it is computed (and added to the global matrix)
+ *   once per component as a matrix of the scalar shape functions;
  * - the Newton terms (steady solves only) and the right-hand side.
  * The loops read the shape data of the (primitive) system element as scalars, which is several
- * times faster than tensor-valued views.
+ * times faster than tensor-valued views, and each field's DoF values are read once per cell.
  */
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature.h>
@@ -33,38 +33,38 @@ namespace valsalva::fluid
     struct Coefficients
     {
       double rho = 1, mu = 0, gamma = 0;
-      double mass        = 0; ///< rho alpha0 / dt (0 when steady)
-      double history_n   = 0; ///< right-hand side rho (history_n u^n + history_nm1 u^{n-1})
-      double history_nm1 = 0;
+      double mass = 0; ///< rho alpha0 / dt (0 when steady)
     };
 
     MomentumCellTerms(const dealii::Mapping<dim> &mapping, const dealii::FESystem<dim> &fe,
                       const dealii::Quadrature<dim> &quadrature, const Coefficients &coefficients);
 
     /// Shape data on @p cell, and the fields the terms need there (nullptr: not needed):
-    /// @p convecting the velocity w, @p u_n and @p u_nm1 the history of the BDF formula.
+    /// @p convecting the velocity w, @p history the BDF formula's history h (du/dt ~ alpha0/dt u - h).
     void reinit(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
                 const dealii::TrilinosWrappers::MPI::BlockVector *convecting,
-                const dealii::TrilinosWrappers::MPI::BlockVector *u_n,
-                const dealii::TrilinosWrappers::MPI::BlockVector *u_nm1);
+                const dealii::TrilinosWrappers::MPI::BlockVector *history);
 
     /// Adds the constant terms to @p matrix (all DoFs of the cell).
     void add_constant(dealii::FullMatrix<double> &matrix) const;
-    /// Adds the convection to @p velocity_matrix (the cell's velocity DoFs, in the order of
-    /// velocity_shapes()).
-    void add_convection(dealii::FullMatrix<double> &velocity_matrix) const;
+    /// Adds the convection to @p scalar_block (n_scalar() x n_scalar(): the block of each
+    /// velocity component, rows and columns in the order of component_shapes(c)).
+    void add_convection(dealii::FullMatrix<double> &scalar_block) const;
     /// Adds the Newton terms rho (grad w) u + rho/2 (div u) w to @p matrix (all DoFs).
     void add_newton(dealii::FullMatrix<double> &matrix) const;
     /// Adds the body force @p body_force (nullptr: none), the BDF history and, with @p newton,
     /// the Newton right-hand side rho (grad w) w + rho/2 (div w) w.
     void add_rhs(dealii::Vector<double> &rhs, const dealii::Function<dim> *body_force, const bool newton) const;
-    /// Adds @p velocity_matrix (as add_convection() fills it) to @p matrix (all DoFs).
-    void add_velocity_part(const dealii::FullMatrix<double> &velocity_matrix, dealii::FullMatrix<double> &matrix) const;
+    /// Adds @p scalar_block (as add_convection() fills it) to every velocity component's block
+    /// of @p matrix (all DoFs).
+    void add_to_components(const dealii::FullMatrix<double> &scalar_block, dealii::FullMatrix<double> &matrix) const;
 
-    /// The cell's shape functions of the velocity components, in the order of a velocity matrix.
-    const std::vector<unsigned int> &velocity_shapes() const { return velocity_shapes_; }
-    /// Shape functions per velocity component (a velocity matrix has dim blocks of this size).
+    /// The cell's shape functions of velocity component @p c, in the order of a scalar block.
+    const std::vector<unsigned int> &component_shapes(const unsigned int c) const { return shapes_of_[c]; }
+    /// Shape functions per velocity component: the size of a scalar block.
     unsigned int                     n_scalar() const { return n_scalar_; }
+    /// The cell's DoFs, from the last reinit().
+    const std::vector<dealii::types::global_dof_index> &dof_indices() const { return dofs_; }
     const dealii::FEValues<dim>     &fe_values() const { return fe_values_; }
 
   private:
@@ -73,14 +73,14 @@ namespace valsalva::fluid
     const unsigned int    n_, n_q_, n_scalar_;
     /// shapes_of_[c][a]: the system shape function of component c whose base function is a.
     std::vector<std::vector<unsigned int>> shapes_of_;
-    std::vector<unsigned int>              velocity_shapes_;
+    std::vector<dealii::types::global_dof_index> dofs_;
+    std::vector<double>                    local_values_; ///< scratch of reinit()
     dealii::Table<2, double>               phi_;      ///< (q, k)
     dealii::Table<2, dealii::Tensor<1, dim>> grad_phi_; ///< (q, k)
-    std::vector<dealii::Tensor<1, dim>>    w_, u_n_, u_nm1_;
+    std::vector<dealii::Tensor<1, dim>>    w_, history_;
     std::vector<dealii::Tensor<2, dim>>    grad_w_;
     std::vector<double>                    div_w_;
     bool                                   has_convecting_ = false, has_history_ = false;
-    mutable dealii::FullMatrix<double>     scalar_block_;        ///< scratch of add_convection()
     mutable std::vector<double>            convection_reaction_; ///< scratch of add_convection()
   };
 } // namespace valsalva::fluid

@@ -173,11 +173,13 @@ namespace valsalva::fluid
     /// The constant terms alone (with @p terms) into system_matrix_, and a copy of its velocity block.
     void assemble_constant_terms(MomentumCellTerms<dim> &terms);
     typename MomentumCellTerms<dim>::Coefficients cell_coefficients() const;
+    /// The history h of the BDF formula (du/dt ~ alpha0/dt u - h), ghosted.
+    BlockVector bdf_history() const;
     /// Traction and backflow terms of @p cell's faces on traction / do-nothing boundaries;
-    /// returns whether @p velocity_matrix got backflow entries.
+    /// returns whether @p scalar_block (every velocity component's block) got backflow entries.
     bool add_boundary_terms(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
                             dealii::FEFaceValues<dim> &fe_face_values, const BlockVector *convecting,
-                            const MomentumCellTerms<dim> &terms, dealii::FullMatrix<double> &velocity_matrix,
+                            const MomentumCellTerms<dim> &terms, dealii::FullMatrix<double> &scalar_block,
                             dealii::Vector<double> &cell_rhs) const;
     /// Adds the forces of other effects to system_rhs_ (not on constrained rows).
     void add_external_force();
