@@ -50,39 +50,38 @@ namespace valsalva::fluid
           phi_(q, k)      = fe_values_.shape_value(k, q);
           grad_phi_(q, k) = fe_values_.shape_grad(k, q);
         }
-    // Each field's DoF values once (FEValues views would read them once per quantity).
-    auto read = [&](const TrilinosWrappers::MPI::BlockVector &vector) {
-      for (unsigned int k = 0; k < n_; ++k)
-        local_values_[k] = vector(dofs_[k]);
-    };
     has_convecting_ = convecting != nullptr;
     if (has_convecting_)
       {
-        read(*convecting);
+        evaluate(*convecting, w_, &grad_w_);
         for (unsigned int q = 0; q < n_q_; ++q)
-          {
-            w_[q]      = Tensor<1, dim>();
-            grad_w_[q] = Tensor<2, dim>();
-            for (unsigned int c = 0; c < dim; ++c)
-              for (const unsigned int i : shapes_of_[c])
-                {
-                  w_[q][c] += local_values_[i] * phi_(q, i);
-                  grad_w_[q][c] += local_values_[i] * grad_phi_(q, i);
-                }
-            div_w_[q] = trace(grad_w_[q]);
-          }
+          div_w_[q] = trace(grad_w_[q]);
       }
     has_history_ = history != nullptr;
     if (has_history_)
+      evaluate(*history, history_, nullptr);
+  }
+
+  template <int dim>
+  void MomentumCellTerms<dim>::evaluate(const TrilinosWrappers::MPI::BlockVector &field,
+                                        std::vector<Tensor<1, dim>>              &values,
+                                        std::vector<Tensor<2, dim>>              *gradients) const
+  {
+    // The DoF values once (FEValues views would read them once per quantity).
+    for (unsigned int k = 0; k < n_; ++k)
+      local_values_[k] = field(dofs_[k]);
+    for (unsigned int q = 0; q < n_q_; ++q)
       {
-        read(*history);
-        for (unsigned int q = 0; q < n_q_; ++q)
-          {
-            history_[q] = Tensor<1, dim>();
-            for (unsigned int c = 0; c < dim; ++c)
-              for (const unsigned int i : shapes_of_[c])
-                history_[q][c] += local_values_[i] * phi_(q, i);
-          }
+        values[q] = Tensor<1, dim>();
+        if (gradients != nullptr)
+          (*gradients)[q] = Tensor<2, dim>();
+        for (unsigned int c = 0; c < dim; ++c)
+          for (const unsigned int i : shapes_of_[c])
+            {
+              values[q][c] += local_values_[i] * phi_(q, i);
+              if (gradients != nullptr)
+                (*gradients)[q][c] += local_values_[i] * grad_phi_(q, i);
+            }
       }
   }
 

@@ -68,13 +68,17 @@ namespace valsalva::fluid
     const dealii::FEValues<dim>     &fe_values() const { return fe_values_; }
 
   private:
+    /// @p field's velocity (and, unless nullptr, its gradient) at the quadrature points.
+    void evaluate(const dealii::TrilinosWrappers::MPI::BlockVector &field, std::vector<dealii::Tensor<1, dim>> &values,
+                  std::vector<dealii::Tensor<2, dim>> *gradients) const;
+
     const Coefficients    coefficients_;
     dealii::FEValues<dim> fe_values_;
     const unsigned int    n_, n_q_, n_scalar_;
     /// shapes_of_[c][a]: the system shape function of component c whose base function is a.
     std::vector<std::vector<unsigned int>> shapes_of_;
     std::vector<dealii::types::global_dof_index> dofs_;
-    std::vector<double>                    local_values_; ///< scratch of reinit()
+    mutable std::vector<double>            local_values_; ///< scratch of evaluate()
     dealii::Table<2, double>               phi_;      ///< (q, k)
     dealii::Table<2, dealii::Tensor<1, dim>> grad_phi_; ///< (q, k)
     std::vector<dealii::Tensor<1, dim>>    w_, history_;
