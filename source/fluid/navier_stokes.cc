@@ -666,11 +666,12 @@ namespace valsalva::fluid
   template <int dim>
   void NavierStokes<dim>::assemble_system(const BlockVector &convecting, const Linearization linearization)
   {
-    // Everything anew (steady solves): the time steps' constant terms are no longer in the matrix.
+    // Everything anew (steady solves: no mass term, no history); the time steps' constant
+    // terms are no longer in the matrix.
+    Assert(steady_, ExcMessage("assemble_system is for steady solves; time steps use assemble_time_step"));
     constant_terms_valid_ = false;
     system_matrix_        = 0;
     system_rhs_           = 0;
-    const bool transient  = !steady_;
     const bool convection = linearization != Linearization::none;
     const bool newton     = linearization == Linearization::newton;
 
@@ -678,14 +679,13 @@ namespace valsalva::fluid
     MomentumCellTerms<dim> terms(*mapping_, fe_, QGauss<dim>(degree + 1), cell_coefficients());
     FEFaceValues<dim>      fe_face_values(*mapping_, fe_, QGauss<dim - 1>(degree + 1),
                                      update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
-    const BlockVector  history = transient ? bdf_history() : BlockVector();
-    const unsigned int n       = fe_.n_dofs_per_cell();
+    const unsigned int n = fe_.n_dofs_per_cell();
     FullMatrix<double> cell_matrix(n, n), scalar_block(terms.n_scalar(), terms.n_scalar());
     Vector<double>     cell_rhs(n);
     for (const auto &cell : dof_handler_.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          terms.reinit(cell, convection ? &convecting : nullptr, transient ? &history : nullptr);
+          terms.reinit(cell, convection ? &convecting : nullptr, nullptr);
           cell_matrix  = 0;
           scalar_block = 0;
           cell_rhs     = 0;

@@ -165,7 +165,7 @@ namespace valsalva::fluid
     /// A new velocity-block preconditioner for the current matrix; @p robust: AMG with exact
     /// local smoothing instead of ILU(0).
     void rebuild_velocity_preconditioner(const bool robust);
-    /// The whole system anew (steady solves).
+    /// The whole system anew, for steady solves (no mass term, no BDF history).
     void assemble_system(const BlockVector &convecting, const Linearization linearization);
     /// A time step's system: the constant terms (assembled again only when the mesh or the time
     /// step changed) plus the convection with @p convecting, and the right-hand side.
