@@ -113,14 +113,14 @@ namespace valsalva::coupling
         }
     // Only the points within reach of this rank's cells come here (numbered among them, in
     // the order of their global numbers).
-    const PointsByCell<dim> by_cell = points_in_cell_boxes(cell_boxes, points_.positions(), first_local_, comm_);
+    PointsByCell<dim>        by_cell = points_in_cell_boxes(cell_boxes, points_.positions(), first_local_, comm_);
     const NearbyPoints<dim> &nearby  = by_cell.nearby;
     candidates_.clear();
     unsigned int k = 0;
     for (const auto &cell : fluid_dofs_.active_cell_iterators())
       if (cell->is_locally_owned())
-        if (const auto &found = by_cell.in_cell[k++]; !found.empty())
-          candidates_.push_back({cell, found, {}, {}, {}, {}, {}, {}, {}});
+        if (auto &found = by_cell.in_cell[k++]; !found.empty())
+          candidates_.push_back({cell, std::move(found), {}, {}, {}, {}, {}, {}, {}});
     // From here on a candidate's points are numbered among the points this rank touches.
     std::vector<unsigned int> touched_nearby;
     for (const auto &c : candidates_)

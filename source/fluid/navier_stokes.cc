@@ -583,23 +583,31 @@ namespace valsalva::fluid
     c.rho   = parameters_.density;
     c.mu    = parameters_.viscosity;
     c.gamma = parameters_.grad_div;
-    if (!steady_)
-      c.mass = c.rho * bdf_alpha0_ / dt_;
+    c.mass  = c.rho * time_derivative().a0;
     return c;
+  }
+
+  template <int dim>
+  typename NavierStokes<dim>::TimeDerivative NavierStokes<dim>::time_derivative() const
+  {
+    // BDF2: (3/2 u - 2 u^n + 1/2 u^{n-1}) / dt; BDF1: (u - u^n) / dt.
+    if (steady_)
+      return {};
+    const bool bdf2 = bdf_alpha0_ == 1.5;
+    return {bdf_alpha0_ / dt_, (bdf2 ? 2.0 : 1.0) / dt_, bdf2 ? -0.5 / dt_ : 0.0};
   }
 
   template <int dim>
   BlockVector NavierStokes<dim>::bdf_history() const
   {
-    // du/dt ~ alpha0/dt u - h: h = u^n / dt (BDF1) or (2 u^n - u^{n-1} / 2) / dt (BDF2).
-    const bool  bdf2 = history_steps_ >= 1 && bdf_alpha0_ == 1.5;
+    const TimeDerivative d = time_derivative();
     BlockVector owned(owned_partitioning_, communicator()), old_owned(owned_partitioning_, communicator());
     owned = solution_;
-    owned *= (bdf2 ? 2.0 : 1.0) / dt_;
-    if (bdf2)
+    owned *= d.a_n;
+    if (d.a_nm1 != 0)
       {
         old_owned = old_solution_;
-        owned.add(-0.5 / dt_, old_owned);
+        owned.add(d.a_nm1, old_owned);
       }
     BlockVector history(owned_partitioning_, relevant_partitioning_, communicator());
     history = owned;
@@ -835,7 +843,7 @@ namespace valsalva::fluid
     const bool rebuilt = solves_since_preconditioner_ == 0;
     ++solves_since_preconditioner_;
 
-    const double mass_factor = steady_ ? 0.0 : parameters_.density * bdf_alpha0_ / dt_;
+    const double mass_factor = parameters_.density * time_derivative().a0;
     SystemWithResistances system(system_matrix_);
     for (const auto &[id, functional] : flux_functionals_)
       if (const double r = boundary_conditions_[id].external_resistance; r > 0)
@@ -1166,11 +1174,8 @@ namespace valsalva::fluid
 
     // Time derivative and convecting velocity exactly as in the last solve:
     // after a step, solution = u^{n+1}, old = u^n, older = u^{n-1}.
-    const bool   transient = !steady_;
-    const bool   bdf2      = transient && bdf_alpha0_ == 1.5;
-    const double a0        = transient ? bdf_alpha0_ / dt_ : 0.0;
-    const double h_n       = transient ? (bdf2 ? 2.0 : 1.0) / dt_ : 0.0;
-    const double h_nm1     = bdf2 ? -0.5 / dt_ : 0.0;
+    const TimeDerivative d    = time_derivative();
+    const bool           bdf2 = d.a_nm1 != 0;
     const double w_n       = steady_ ? 0.0 : (bdf2 ? 2.0 : 1.0);
     const double w_nm1     = bdf2 ? -1.0 : 0.0;
     const double w_self    = steady_ ? 1.0 : 0.0;
@@ -1214,7 +1219,7 @@ namespace valsalva::fluid
           fe_values[pressure].get_function_values(solution_, p);
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              Tensor<1, dim> r = rho * (a0 * u.value[q] - h_n * u_n.value[q] - h_nm1 * u_nm1.value[q]);
+              Tensor<1, dim> r = rho * (d.a0 * u.value[q] - d.a_n * u_n.value[q] - d.a_nm1 * u_nm1.value[q]);
               if (!has_zero_body_force_)
                 {
                   body_force_->vector_value(fe_values.quadrature_point(q), f);

@@ -173,7 +173,14 @@ namespace valsalva::fluid
     /// The constant terms alone (with @p terms) into system_matrix_, and a copy of its velocity block.
     void assemble_constant_terms(MomentumCellTerms<dim> &terms);
     typename MomentumCellTerms<dim>::Coefficients cell_coefficients() const;
-    /// The history h of the BDF formula (du/dt ~ alpha0/dt u - h), ghosted.
+    /// The time derivative of the last (or the current) system, du/dt ~ a0 u - a_n u^n - a_nm1 u^{n-1}
+    /// (all / dt; zero when steady): the one place the BDF1 / BDF2 weights are written.
+    struct TimeDerivative
+    {
+      double a0 = 0, a_n = 0, a_nm1 = 0;
+    };
+    TimeDerivative time_derivative() const;
+    /// The history h = a_n u^n + a_nm1 u^{n-1} of time_derivative(), ghosted.
     BlockVector bdf_history() const;
     /// Traction and backflow terms of @p cell's faces on traction / do-nothing boundaries;
     /// returns whether @p scalar_block (every velocity component's block) got backflow entries.
