@@ -1,6 +1,7 @@
 #include <valsalva/base/exceptions.h>
 #include <valsalva/base/parameters.h>
 #include <valsalva/fluid/cell_terms.h>
+#include <valsalva/fluid/component_block_adder.h>
 #include <valsalva/fluid/navier_stokes.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -20,6 +21,8 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include <iomanip>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 namespace valsalva::fluid
@@ -58,10 +61,19 @@ namespace valsalva::fluid
     prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "GMRES iteration limit; more is a diverged solve.");
     prm.declare_entry("Velocity block solver",
                       "automatic",
-                      Patterns::Selection("automatic|amg|direct"),
-                      "Inside the block preconditioner: amg (one AMG cycle, scalable), direct "
-                      "(sparse LU of the velocity block, robust but costly in 3d), or automatic "
-                      "(direct for steady 2d solves, amg otherwise).");
+                      Patterns::Selection("automatic|amg|ilu|direct"),
+                      "Inside the block preconditioner: amg (one AMG cycle, scalable), ilu (one "
+                      "ILU(0) sweep: cheap, good while the mass term dominates the velocity block), "
+                      "direct (sparse LU of the velocity block, robust but costly in 3d), or "
+                      "automatic (direct for steady 2d solves; for time steps ilu while the "
+                      "diffusion number nu dt / (alpha0 h^2) on the shortest cell edge h is at most "
+                      "ILU diffusion number limit, amg otherwise).");
+    prm.declare_entry("ILU diffusion number limit",
+                      "0.5",
+                      Patterns::Double(0),
+                      "Velocity block solver = automatic: the largest diffusion number nu dt / (alpha0 "
+                      "h^2) at which a time step's velocity block is preconditioned by ILU(0) rather "
+                      "than AMG (doc/fluid.md, Preconditioner).");
     prm.declare_entry("Preconditioner refresh interval",
                       "100",
                       Patterns::Integer(1),
@@ -108,6 +120,7 @@ namespace valsalva::fluid
     preconditioner_refresh = prm.get_integer("Preconditioner refresh interval");
     rebuild_cost_iterations = prm.get_integer("Preconditioner rebuild cost");
     velocity_solver        = prm.get("Velocity block solver");
+    ilu_diffusion_number   = prm.get_double("ILU diffusion number limit");
     prm.leave_subsection();
     prm.enter_subsection("Nonlinear solver");
     newton                   = prm.get("Method") == "newton";
@@ -151,20 +164,85 @@ namespace valsalva::fluid
     };
   } // namespace
 
+  std::string to_string(const VelocityBlockMethod method)
+  {
+    switch (method)
+      {
+        case VelocityBlockMethod::ilu:
+          return "ilu";
+        case VelocityBlockMethod::amg:
+          return "amg";
+        case VelocityBlockMethod::amg_exact_smoother:
+          return "amg_lu";
+        case VelocityBlockMethod::direct:
+          return "direct";
+      }
+    return "unknown";
+  }
+
   /**
-   * The approximate inverse of the velocity block A: one AMG V-cycle (scalable; the choice for
-   * unsteady flow, where the mass term makes A easy), or a sparse LU factorisation (exact; for
-   * steady 2d problems, where grad-div stabilisation makes A hard for AMG).
+   * The approximate inverse of the velocity block A: one ILU(0) sweep (cheap; enough while the
+   * mass term of a time step dominates A), one AMG V-cycle (scalable as viscosity takes over),
+   * or a sparse LU factorisation (exact; for steady 2d problems, where grad-div stabilisation
+   * makes A hard for AMG).
    */
   class VelocityBlockPreconditioner
   {
   public:
+    /// @p constant_modes: per velocity component, which of the block's owned rows are its DoFs
+    /// (AMG only).
+    VelocityBlockPreconditioner(const VelocityBlockMethod method, const TrilinosWrappers::SparseMatrix &A,
+                                const std::vector<std::vector<bool>> &constant_modes)
+      : method_(method)
+    {
+      switch (method)
+        {
+          case VelocityBlockMethod::ilu:
+            ilu_ = std::make_unique<TrilinosWrappers::PreconditionILU>();
+            // Overlap one layer of rows between the ranks' blocks, as the AMG's smoother does.
+            ilu_->initialize(A, TrilinosWrappers::PreconditionILU::AdditionalData(0, 0., 1., 1));
+            break;
+          case VelocityBlockMethod::amg:
+          case VelocityBlockMethod::amg_exact_smoother:
+            initialize_amg(A, constant_modes, method == VelocityBlockMethod::amg_exact_smoother);
+            break;
+          case VelocityBlockMethod::direct:
+            control_ = std::make_unique<SolverControl>(1, 0);
+            direct_  = std::make_unique<TrilinosWrappers::SolverDirect>(*control_);
+            direct_->initialize(A);
+            break;
+        }
+    }
+
+    VelocityBlockMethod method() const { return method_; }
+
+    /// The next more robust iterative method, if there is one (ILU -> AMG -> AMG with exact
+    /// local smoothing).
+    std::optional<VelocityBlockMethod> more_robust() const
+    {
+      if (method_ == VelocityBlockMethod::ilu)
+        return VelocityBlockMethod::amg;
+      if (method_ == VelocityBlockMethod::amg)
+        return VelocityBlockMethod::amg_exact_smoother;
+      return {};
+    }
+
+    void vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
+    {
+      if (amg_)
+        amg_->vmult(dst, src);
+      else if (ilu_)
+        ilu_->vmult(dst, src);
+      else
+        direct_->solve(dst, src);
+    }
+
+  private:
     /// @p exact_local_smoother: smooth with an exact LU of each rank's block instead of ILU(0);
     /// several times slower per cycle, but robust at cell CFL numbers well above 1.
     void initialize_amg(const TrilinosWrappers::SparseMatrix &A, const std::vector<std::vector<bool>> &constant_modes,
                         const bool exact_local_smoother)
     {
-      robust_ = exact_local_smoother;
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.constant_modes        = constant_modes;
       data.elliptic              = true;
@@ -192,28 +270,10 @@ namespace valsalva::fluid
       amg_->initialize(A, list);
     }
 
-    void initialize_direct(const TrilinosWrappers::SparseMatrix &A)
-    {
-      control_ = std::make_unique<SolverControl>(1, 0);
-      direct_  = std::make_unique<TrilinosWrappers::SolverDirect>(*control_);
-      direct_->initialize(A);
-    }
-
-    /// Whether a more robust version of this preconditioner exists (AMG with ILU smoothing).
-    bool can_be_made_robust() const { return amg_ && !robust_; }
-
-    void vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
-    {
-      if (amg_)
-        amg_->vmult(dst, src);
-      else
-        direct_->solve(dst, src);
-    }
-
-  private:
+    VelocityBlockMethod                                method_;
     std::unique_ptr<Epetra_MultiVector>                null_space_; // ML keeps a view of it
-    bool                                               robust_ = false;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg_;
+    std::unique_ptr<TrilinosWrappers::PreconditionILU> ilu_;
     std::unique_ptr<SolverControl>                     control_;
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct_;
   };
@@ -369,6 +429,11 @@ namespace valsalva::fluid
     make_constraints(time_);
 
     const MPI_Comm comm = communicator();
+    double         shortest = std::numeric_limits<double>::max();
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        shortest = std::min(shortest, cell->minimum_vertex_distance());
+    shortest_edge_ = Utilities::MPI::min(shortest, comm);
     reinit_system_matrix();
     {
       Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
@@ -598,6 +663,14 @@ namespace valsalva::fluid
   }
 
   template <int dim>
+  double NavierStokes<dim>::diffusion_number() const
+  {
+    const double a0 = time_derivative().a0;
+    return a0 > 0 ? parameters_.viscosity / (parameters_.density * a0 * shortest_edge_ * shortest_edge_)
+                  : std::numeric_limits<double>::infinity();
+  }
+
+  template <int dim>
   BlockVector NavierStokes<dim>::bdf_history() const
   {
     const TimeDerivative d = time_derivative();
@@ -728,6 +801,10 @@ namespace valsalva::fluid
         }
     system_matrix_.compress(VectorOperation::add);
     constant_velocity_block_.copy_from(system_matrix_.block(0, 0));
+    std::vector<std::vector<unsigned int>> shapes_of_component;
+    for (unsigned int c = 0; c < dim; ++c)
+      shapes_of_component.push_back(terms.component_shapes(c));
+    component_block_adder_.reinit(dof_handler_, constraints_, system_matrix_.block(0, 0), shapes_of_component);
   }
 
   template <int dim>
@@ -769,7 +846,7 @@ namespace valsalva::fluid
             add_boundary_terms(cell, fe_face_values, convection ? &convecting : nullptr, terms, scalar_block, cell_rhs);
           // The same block for each component (velocity DoFs come first in the numbering: the
           // velocity block's indices are the DoFs').
-          if (convection || backflow)
+          if ((convection || backflow) && !component_block_adder_.add(cell, scalar_block, system_matrix_.block(0, 0)))
             for (unsigned int c = 0; c < dim; ++c)
               {
                 for (unsigned int a = 0; a < n_scalar; ++a)
@@ -799,17 +876,26 @@ namespace valsalva::fluid
   }
 
   template <int dim>
-  void NavierStokes<dim>::rebuild_velocity_preconditioner(const bool robust)
+  VelocityBlockMethod NavierStokes<dim>::chosen_velocity_method() const
+  {
+    const std::string &choice = parameters_.velocity_solver;
+    if (choice == "direct" || (choice == "automatic" && steady_ && dim == 2))
+      return VelocityBlockMethod::direct;
+    if (choice == "ilu" || (choice == "automatic" && !steady_ && diffusion_number() <= parameters_.ilu_diffusion_number))
+      return VelocityBlockMethod::ilu;
+    return VelocityBlockMethod::amg;
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::rebuild_velocity_preconditioner(const VelocityBlockMethod method)
   {
     velocity_preconditioner_.reset();
-    velocity_preconditioner_ = std::make_unique<VelocityBlockPreconditioner>();
-    if (parameters_.velocity_solver == "direct" || (parameters_.velocity_solver == "automatic" && steady_ && dim == 2))
-      velocity_preconditioner_->initialize_direct(system_matrix_.block(0, 0));
-    else
+    // Constant modes of the velocity block, indexed like its locally owned rows.
+    std::vector<std::vector<bool>> constant_modes;
+    if (method == VelocityBlockMethod::amg || method == VelocityBlockMethod::amg_exact_smoother)
       {
-        // Constant modes of the velocity block, indexed like its locally owned rows.
-        const IndexSet                &velocity_rows = owned_partitioning_[0];
-        std::vector<std::vector<bool>> constant_modes(dim, std::vector<bool>(velocity_rows.n_elements(), false));
+        const IndexSet &velocity_rows = owned_partitioning_[0];
+        constant_modes.assign(dim, std::vector<bool>(velocity_rows.n_elements(), false));
         for (unsigned int c = 0; c < dim; ++c)
           {
             ComponentMask mask(dim + 1, false);
@@ -818,8 +904,9 @@ namespace valsalva::fluid
               if (velocity_rows.is_element(i))
                 constant_modes[c][velocity_rows.index_within_set(i)] = true;
           }
-        velocity_preconditioner_->initialize_amg(system_matrix_.block(0, 0), constant_modes, robust);
       }
+    velocity_preconditioner_ =
+      std::make_unique<VelocityBlockPreconditioner>(method, system_matrix_.block(0, 0), constant_modes);
     solves_since_preconditioner_ = 0;
     alpha0_of_preconditioner_    = bdf_alpha0_;
   }
@@ -839,7 +926,7 @@ namespace valsalva::fluid
                        last_iterations_ > 2 * std::max(iterations_after_rebuild_, 5u) ||
                        bdf_alpha0_ != alpha0_of_preconditioner_;
     if (!velocity_preconditioner_ || steady_ || stale)
-      rebuild_velocity_preconditioner(false);
+      rebuild_velocity_preconditioner(chosen_velocity_method());
     const bool rebuilt = solves_since_preconditioner_ == 0;
     ++solves_since_preconditioner_;
 
@@ -855,12 +942,14 @@ namespace valsalva::fluid
     // solution gets afterwards.
     const ConstrainedPressureRows constrained_pressure(system_matrix_.block(1, 1), constraints_, owned_partitioning_[1], n_u_,
                                                        communicator());
-    // With ILU smoothing, give GMRES a limited budget first; if it fails, rebuild the AMG with
-    // exact local smoothing and solve again from the same initial guess.
-    const bool   fallback_possible = velocity_preconditioner_->can_be_made_robust();
-    const auto   budget = fallback_possible ? std::min(parameters_.linear_max_iterations, 200u) : parameters_.linear_max_iterations;
-    SolverControl control(budget, tolerance);
-    for (unsigned int attempt = 0;; ++attempt)
+    // Where a more robust velocity block method exists, give GMRES a limited budget first; if it
+    // fails, rebuild with the next more robust method and solve again from the same initial guess.
+    const auto limited_budget = [&]() {
+      return velocity_preconditioner_->more_robust() ? std::min(parameters_.linear_max_iterations, 200u)
+                                                     : parameters_.linear_max_iterations;
+    };
+    SolverControl control(limited_budget(), tolerance);
+    for (;;)
       {
         const BlockSchurPreconditioner preconditioner(system_matrix_, *velocity_preconditioner_, *pressure_mass_jacobi_,
                                                       pressure_laplace_amg_.get(), constrained_pressure,
@@ -873,12 +962,12 @@ namespace valsalva::fluid
           }
         catch (SolverControl::NoConvergence &e)
           {
-            if (attempt == 0 && velocity_preconditioner_->can_be_made_robust())
+            if (const auto next = velocity_preconditioner_->more_robust())
               {
                 ++robust_fallbacks_;
-                rebuild_velocity_preconditioner(true);
+                rebuild_velocity_preconditioner(*next);
                 x = initial_guess;
-                control.set_max_steps(parameters_.linear_max_iterations);
+                control.set_max_steps(limited_budget());
                 continue;
               }
             auto scientific = [](const double v) {
@@ -894,6 +983,7 @@ namespace valsalva::fluid
           }
       }
     last_iterations_ = control.last_step();
+    ++solves_by_velocity_preconditioner_[to_string(velocity_preconditioner_->method())];
     if (rebuilt)
       {
         iterations_after_rebuild_ = last_iterations_;
@@ -997,6 +1087,7 @@ namespace valsalva::fluid
     system_matrix_.clear();
     system_matrix_.reinit(owned_partitioning_, dsp, comm);
     constant_velocity_block_.clear();
+    component_block_adder_.clear();
     constant_terms_valid_ = false;
   }
 

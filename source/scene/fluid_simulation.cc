@@ -303,6 +303,10 @@ namespace valsalva
     summary.set("average_linear_iterations",
                 steps_taken_ > 0 ? double(total_linear_iterations_) / steps_taken_ : 0.0);
     summary.set("robust_preconditioner_fallbacks", static_cast<long long>(solver_->robust_fallbacks()));
+    if (std::isfinite(solver_->diffusion_number()))
+      summary.set("diffusion_number", solver_->diffusion_number());
+    for (const auto &[method, solves] : solver_->solves_by_velocity_preconditioner())
+      summary.set("solves_with_velocity_preconditioner_" + method, static_cast<long long>(solves));
     summary.set("final_time", solver_->time());
     if (!restarted_from_.empty())
       summary.set("restarted_from", restarted_from_);

@@ -16,6 +16,7 @@
  */
 #include <valsalva/fluid/boundary_conditions.h>
 #include <valsalva/fluid/cell_terms.h>
+#include <valsalva/fluid/component_block_adder.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
@@ -51,7 +52,8 @@ namespace valsalva::fluid
     unsigned int linear_max_iterations  = 1000;
     unsigned int preconditioner_refresh = 100; ///< unsteady: rebuild AMG at the latest every this many steps
     unsigned int rebuild_cost_iterations = 40; ///< ... or once the excess GMRES iterations add up to this
-    std::string  velocity_solver        = "automatic"; ///< automatic | amg | direct
+    std::string  velocity_solver        = "automatic"; ///< automatic | amg | ilu | direct
+    double       ilu_diffusion_number   = 0.5;
 
     bool         newton                = true; ///< steady: Newton, else Picard
     double       nonlinear_tolerance   = 1e-10; ///< steady: relative nonlinear residual
@@ -76,6 +78,17 @@ namespace valsalva::fluid
   };
 
   class VelocityBlockPreconditioner;
+
+  /// How the block preconditioner inverts the velocity block, from the cheapest to the most robust
+  /// iterative method, then the exact one.
+  enum class VelocityBlockMethod
+  {
+    ilu,                ///< one ILU(0) sweep
+    amg,                ///< one AMG V-cycle, ILU(0) smoothing
+    amg_exact_smoother, ///< one AMG V-cycle, exact LU of each rank's block as smoother
+    direct              ///< sparse LU of the whole block
+  };
+  std::string to_string(VelocityBlockMethod method);
 
   template <int dim>
   class NavierStokes
@@ -152,6 +165,14 @@ namespace valsalva::fluid
     /// How many linear solves so far failed with ILU smoothing and were redone with exact local
     /// smoothing (reported in summary.json).
     unsigned int robust_fallbacks() const { return robust_fallbacks_; }
+    /// nu dt / (alpha0 h^2) on the shortest cell edge h: how far viscosity, not the mass term,
+    /// governs the velocity block of a time step (infinite when steady).
+    double diffusion_number() const;
+    /// How many linear solves each velocity block preconditioner (ilu, amg, amg_lu, direct) served.
+    const std::map<std::string, unsigned int> &solves_by_velocity_preconditioner() const
+    {
+      return solves_by_velocity_preconditioner_;
+    }
 
   private:
     enum class Linearization
@@ -162,9 +183,10 @@ namespace valsalva::fluid
     };
 
     void make_constraints(const double time);
-    /// A new velocity-block preconditioner for the current matrix; @p robust: AMG with exact
-    /// local smoothing instead of ILU(0).
-    void rebuild_velocity_preconditioner(const bool robust);
+    /// The velocity block method the scene asks for at this solve (Velocity block solver).
+    VelocityBlockMethod chosen_velocity_method() const;
+    /// A new velocity-block preconditioner for the current matrix.
+    void rebuild_velocity_preconditioner(const VelocityBlockMethod method);
     /// The whole system anew, for steady solves (no mass term, no BDF history).
     void assemble_system(const BlockVector &convecting, const Linearization linearization);
     /// A time step's system: the constant terms (assembled again only when the mesh or the time
@@ -225,6 +247,7 @@ namespace valsalva::fluid
     BlockMatrix system_matrix_;
     /// The velocity block of the constant terms (time steps add the convection to a copy).
     dealii::TrilinosWrappers::SparseMatrix constant_velocity_block_;
+    ComponentBlockAdder<dim>               component_block_adder_; ///< the convection's fast path into it
     bool                                   constant_terms_valid_ = false;
     double                                 constant_terms_mass_  = 0; ///< rho alpha0 / dt they were assembled with
     BlockMatrix pressure_mass_;
@@ -245,9 +268,11 @@ namespace valsalva::fluid
     unsigned int iterations_after_rebuild_    = 0; ///< GMRES iterations of the first solve after a rebuild
     unsigned int excess_iterations_           = 0; ///< iterations beyond that since, summed
     unsigned int last_iterations_             = 0;
-    unsigned int robust_fallbacks_            = 0; ///< solves that needed the robust smoother
+    unsigned int robust_fallbacks_            = 0; ///< solves that needed a more robust velocity block method
+    std::map<std::string, unsigned int> solves_by_velocity_preconditioner_;
     bool         pressure_operators_valid_    = false;
 
+    double       shortest_edge_ = 0; ///< over all active cells, for diffusion_number()
     double       time_          = 0;
     double       dt_            = 0;
     unsigned int history_steps_ = 0; ///< how many old solutions are valid (0, 1, 2)
