@@ -19,17 +19,32 @@ namespace valsalva::fluid
     const auto       &fe = dof_handler.get_fe();
     const QGauss<dim> quadrature(fe.degree + 1);
     FEValues<dim>     fe_values(mapping, fe, quadrature, update_values | update_gradients | update_JxW_values);
-    const FEValuesExtractors::Vector velocities(0);
     std::vector<Tensor<1, dim>>      u(quadrature.size());
     std::vector<double>              div_u(quadrature.size());
+    Vector<double>                   local_values(fe.n_dofs_per_cell());
+    std::vector<unsigned int>        component_of_shape(fe.n_dofs_per_cell()); // primitive element
+    for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
+      component_of_shape[k] = fe.system_to_component_index(k).first;
     FlowDiagnostics                  d;
     double                           div_squared = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
-          fe_values[velocities].get_function_values(solution, u);
-          fe_values[velocities].get_function_divergences(solution, div_u);
+          // The cell's values read once (a ghosted Trilinos vector's element access is a hash
+          // lookup) for both the values and the divergences.
+          cell->get_dof_values(solution, local_values);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              u[q]     = Tensor<1, dim>();
+              div_u[q] = 0;
+              for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
+                if (const unsigned int c = component_of_shape[k]; c < dim)
+                  {
+                    u[q][c] += local_values[k] * fe_values.shape_value(k, q);
+                    div_u[q] += local_values[k] * fe_values.shape_grad(k, q)[c];
+                  }
+            }
           const double shortest_edge = cell->minimum_vertex_distance();
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
