@@ -4,7 +4,7 @@
 Runs prm/benchmarks/cylinder_2d2.prm (Schaefer-Turek 2D-2, Re 100) with Q2/Q1 for 40 steps from
 rest at 1, 2 and 3 global refinements and dt = 0.01, 0.005, 0.0025, 0.00125, twice: with the
 shipped setting (Velocity block solver = automatic: ILU(0) on the velocity block while the
-diffusion number nu dt / (alpha0 h^2) is at most 0.5, AMG with ILU smoothing above) and with AMG
+diffusion number (mu + gamma) dt / (rho alpha0 h^2) is at most 0.5, AMG with ILU smoothing above) and with AMG
 forced, both with the Cahouet-Chabard Schur complement. A last row adds hanging nodes: 2
 refinements with the wake box x 0.26-1.2 refined once more. Reports the average iterations and
 the fluid-solve seconds per step, the largest cell CFL number and the diffusion number of each run.
@@ -93,7 +93,7 @@ def main():
         f"Produced by `bench/preconditioner_iterations.py`: Schaefer-Turek 2D-2 (Re 100), Q2/Q1, "
         f"{STEPS} steps from rest, 1 MPI rank, relative tolerance 1e-8. Each entry: average GMRES "
         "iterations per step and fluid-solve wall time per step (largest cell CFL number of the run; "
-        "diffusion number d = nu dt / (alpha0 h^2) on the shortest cell edge; the velocity block "
+        "diffusion number d = (mu + gamma) dt / (rho alpha0 h^2) on the shortest cell edge, gamma = 0 here; the velocity block "
         "methods that served its solves; solves that failed within 200 iterations and were redone "
         "with the next more robust method, if any). The iterations of a failed first attempt are "
         "not counted. \"diverged\": GMRES failed with every method; the CFL number is then the "

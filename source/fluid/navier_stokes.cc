@@ -66,13 +66,14 @@ namespace valsalva::fluid
                       "ILU(0) sweep: cheap, good while the mass term dominates the velocity block), "
                       "direct (sparse LU of the velocity block, robust but costly in 3d), or "
                       "automatic (direct for steady 2d solves; for time steps ilu while the "
-                      "diffusion number nu dt / (alpha0 h^2) on the shortest cell edge h is at most "
-                      "ILU diffusion number limit, amg otherwise).");
+                      "diffusion number (mu + gamma) dt / (rho alpha0 h^2) on the shortest cell edge h "
+                      "(gamma: Grad-div stabilization) is at most ILU diffusion number limit, amg "
+                      "otherwise).");
     prm.declare_entry("ILU diffusion number limit",
                       "0.5",
                       Patterns::Double(0),
-                      "Velocity block solver = automatic: the largest diffusion number nu dt / (alpha0 "
-                      "h^2) at which a time step's velocity block is preconditioned by ILU(0) rather "
+                      "Velocity block solver = automatic: the largest diffusion number (mu + gamma) dt / "
+                      "(rho alpha0 h^2) at which a time step's velocity block is preconditioned by ILU(0) rather "
                       "than AMG (doc/fluid.md, Preconditioner).");
     prm.declare_entry("Preconditioner refresh interval",
                       "100",
@@ -666,7 +667,10 @@ namespace valsalva::fluid
   double NavierStokes<dim>::diffusion_number() const
   {
     const double a0 = time_derivative().a0;
-    return a0 > 0 ? parameters_.viscosity / (parameters_.density * a0 * shortest_edge_ * shortest_edge_)
+    // Grad-div stabilisation stiffens the block like viscosity does (the 3D scenes take gamma =
+    // 250 mu), so it counts with it, as in the Schur complement's (mu + gamma) M_p^{-1}.
+    const double stiffness = parameters_.viscosity + parameters_.grad_div;
+    return a0 > 0 ? stiffness / (parameters_.density * a0 * shortest_edge_ * shortest_edge_)
                   : std::numeric_limits<double>::infinity();
   }
 

@@ -165,8 +165,9 @@ namespace valsalva::fluid
     /// How many linear solves so far failed with ILU smoothing and were redone with exact local
     /// smoothing (reported in summary.json).
     unsigned int robust_fallbacks() const { return robust_fallbacks_; }
-    /// nu dt / (alpha0 h^2) on the shortest cell edge h: how far viscosity, not the mass term,
-    /// governs the velocity block of a time step (infinite when steady).
+    /// (mu + gamma) dt / (rho alpha0 h^2) on the shortest cell edge h (gamma: grad-div): how far
+    /// viscosity and grad-div, not the mass term, govern the velocity block of a time step
+    /// (infinite when steady).
     double diffusion_number() const;
     /// How many linear solves each velocity block preconditioner (ilu, amg, amg_lu, direct) served.
     const std::map<std::string, unsigned int> &solves_by_velocity_preconditioner() const
