@@ -10,6 +10,8 @@
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <limits>
+
 #include <fstream>
 
 namespace valsalva
@@ -244,8 +246,20 @@ namespace valsalva
     return ids;
   }
 
+  template <int dim>
+  double shortest_cell_edge(const Triangulation<dim> &tria)
+  {
+    double shortest = std::numeric_limits<double>::max();
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        shortest = std::min(shortest, cell->minimum_vertex_distance());
+    return Utilities::MPI::min(shortest, tria.get_communicator());
+  }
+
   template void create_mesh<2>(Triangulation<2> &, const MeshParameters &);
   template void create_mesh<3>(Triangulation<3> &, const MeshParameters &);
+  template double shortest_cell_edge<2>(const Triangulation<2> &);
+  template double shortest_cell_edge<3>(const Triangulation<3> &);
   template std::set<types::boundary_id> collect_boundary_ids<2>(const Triangulation<2> &);
   template std::set<types::boundary_id> collect_boundary_ids<3>(const Triangulation<3> &);
 } // namespace valsalva

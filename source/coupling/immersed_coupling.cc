@@ -1,4 +1,5 @@
 #include <valsalva/base/exceptions.h>
+#include <valsalva/base/mesh.h>
 #include <valsalva/base/parameters.h>
 #include <valsalva/coupling/immersed_coupling.h>
 #include <valsalva/coupling/nearby_points.h>
@@ -71,11 +72,7 @@ namespace valsalva::coupling
   void ImmersedCoupling<dim>::reinit()
   {
     const unsigned int degree = fluid_dofs_.get_fe().base_element(0).degree;
-    double             finest = std::numeric_limits<double>::max();
-    for (const auto &cell : fluid_dofs_.active_cell_iterators())
-      if (cell->is_locally_owned())
-        finest = std::min(finest, cell->minimum_vertex_distance());
-    spacing_      = Utilities::MPI::min(finest, comm_) / degree;
+    spacing_                  = shortest_cell_edge(fluid_dofs_.get_triangulation()) / degree;
     search_valid_ = false;
     candidates_.clear();
   }

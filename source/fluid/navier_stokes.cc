@@ -1,4 +1,5 @@
 #include <valsalva/base/exceptions.h>
+#include <valsalva/base/mesh.h>
 #include <valsalva/base/parameters.h>
 #include <valsalva/fluid/cell_terms.h>
 #include <valsalva/fluid/component_block_adder.h>
@@ -430,11 +431,7 @@ namespace valsalva::fluid
     make_constraints(time_);
 
     const MPI_Comm comm = communicator();
-    double         shortest = std::numeric_limits<double>::max();
-    for (const auto &cell : dof_handler_.active_cell_iterators())
-      if (cell->is_locally_owned())
-        shortest = std::min(shortest, cell->minimum_vertex_distance());
-    shortest_edge_ = Utilities::MPI::min(shortest, comm);
+    shortest_edge_      = shortest_cell_edge(triangulation_);
     reinit_system_matrix();
     {
       Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);

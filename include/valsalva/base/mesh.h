@@ -35,6 +35,11 @@ namespace valsalva
   template <int dim>
   void create_mesh(dealii::Triangulation<dim> &tria, const MeshParameters &parameters);
 
+  /// The shortest edge (vertex distance) of all active cells of the (possibly distributed) mesh,
+  /// on every rank.
+  template <int dim>
+  double shortest_cell_edge(const dealii::Triangulation<dim> &tria);
+
   /// All boundary ids of the (possibly distributed) mesh, on every rank.
   template <int dim>
   std::set<dealii::types::boundary_id> collect_boundary_ids(const dealii::Triangulation<dim> &tria);
