@@ -5,6 +5,9 @@
 #include <deal.II/base/numbers.h>
 #include <deal.II/lac/vector.h>
 
+#include <algorithm>
+#include <cctype>
+
 namespace valsalva::fluid
 {
   using namespace dealii;
@@ -53,6 +56,23 @@ namespace valsalva::fluid
     std::string subsection_name(const types::boundary_id id)
     {
       return "Boundary " + std::to_string(id);
+    }
+
+    /// Whether @p expression uses the identifier @p name (not as part of a longer one).
+    bool uses_variable(const std::string &expression, const std::string &name)
+    {
+      auto is_identifier = [](const char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+      std::string token;
+      for (const char c : expression + " ")
+        if (is_identifier(c))
+          token += c;
+        else
+          {
+            if (token == name)
+              return true;
+            token.clear();
+          }
+      return false;
     }
   } // namespace
 
@@ -135,6 +155,7 @@ namespace valsalva::fluid
         bc.externally_controlled    = bc.type == BoundaryType::circulation;
 
         const std::string zero_velocity = dim == 2 ? "0; 0; 0" : "0; 0; 0; 0";
+        bc.velocity_depends_on_time = bc.type == BoundaryType::velocity && uses_variable(prm.get("Velocity"), "t");
         bc.velocity = make_expression<dim>(path + "Velocity",
                                            bc.type == BoundaryType::velocity ?
                                              prm.get("Velocity") + "; 0" :
@@ -220,6 +241,13 @@ namespace valsalva::fluid
   std::set<types::boundary_id> BoundaryConditions<dim>::dirichlet_ids() const
   {
     return ids_where([](const auto &bc) { return bc.is_dirichlet(); });
+  }
+
+  template <int dim>
+  bool BoundaryConditions<dim>::dirichlet_data_depend_on_time() const
+  {
+    return std::any_of(conditions_.begin(), conditions_.end(),
+                       [](const auto &id_and_bc) { return id_and_bc.second.velocity_depends_on_time; });
   }
 
   template <int dim>

@@ -11,51 +11,31 @@ namespace valsalva::fluid
   using namespace dealii;
 
   template <int dim>
-  FlowDiagnostics compute_flow_diagnostics(const Mapping<dim>    &mapping,
-                                           const DoFHandler<dim> &dof_handler,
-                                           const BlockVector     &solution,
-                                           const double           density)
+  FlowDiagnostics compute_flow_diagnostics(const NavierStokes<dim> &solver)
   {
-    const auto       &fe = dof_handler.get_fe();
-    const QGauss<dim> quadrature(fe.degree + 1);
-    FEValues<dim>     fe_values(mapping, fe, quadrature, update_values | update_gradients | update_JxW_values);
-    std::vector<Tensor<1, dim>>      u(quadrature.size());
-    std::vector<double>              div_u(quadrature.size());
-    Vector<double>                   local_values(fe.n_dofs_per_cell());
-    std::vector<unsigned int>        component_of_shape(fe.n_dofs_per_cell()); // primitive element
-    for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
-      component_of_shape[k] = fe.system_to_component_index(k).first;
-    FlowDiagnostics                  d;
-    double                           div_squared = 0;
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    const double              density = solver.parameters().density;
+    MomentumCellTerms<dim>    velocity_at_points(solver.fe(), solver.cell_geometry(), {});
+    const unsigned int        n_q = solver.cell_geometry().n_quadrature_points();
+    FlowDiagnostics           d;
+    double                    div_squared = 0;
+    for (const auto &cell : solver.dof_handler().active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          fe_values.reinit(cell);
-          // The cell's values read once (a ghosted Trilinos vector's element access is a hash
-          // lookup) for both the values and the divergences.
-          cell->get_dof_values(solution, local_values);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              u[q]     = Tensor<1, dim>();
-              div_u[q] = 0;
-              for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
-                if (const unsigned int c = component_of_shape[k]; c < dim)
-                  {
-                    u[q][c] += local_values[k] * fe_values.shape_value(k, q);
-                    div_u[q] += local_values[k] * fe_values.shape_grad(k, q)[c];
-                  }
-            }
+          velocity_at_points.reinit(cell, &solver.solution(), nullptr);
+          const auto  &u     = velocity_at_points.convecting_values();
+          const auto  &div_u = velocity_at_points.convecting_divergence();
           const double shortest_edge = cell->minimum_vertex_distance();
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
+          for (unsigned int q = 0; q < n_q; ++q)
             {
-              d.kinetic_energy += 0.5 * density * u[q].norm_square() * fe_values.JxW(q);
+              const double JxW = velocity_at_points.JxW(q);
+              d.kinetic_energy += 0.5 * density * u[q].norm_square() * JxW;
               d.max_velocity = std::max(d.max_velocity, u[q].norm());
               d.max_speed_per_length = std::max(d.max_speed_per_length, u[q].norm() / shortest_edge);
-              div_squared += div_u[q] * div_u[q] * fe_values.JxW(q);
-              d.volume += fe_values.JxW(q);
+              div_squared += div_u[q] * div_u[q] * JxW;
+              d.volume += JxW;
             }
         }
-    const MPI_Comm comm = dof_handler.get_communicator();
+    const MPI_Comm comm = solver.communicator();
     d.kinetic_energy    = Utilities::MPI::sum(d.kinetic_energy, comm);
     d.max_velocity      = Utilities::MPI::max(d.max_velocity, comm);
     d.max_speed_per_length = Utilities::MPI::max(d.max_speed_per_length, comm);
@@ -101,33 +81,50 @@ namespace valsalva::fluid
   }
 
   template <int dim>
-  double point_pressure(const Mapping<dim>    &mapping,
-                        const DoFHandler<dim> &dof_handler,
-                        const BlockVector     &solution,
-                        const Point<dim>      &point)
+  PointPressureProbe<dim>::PointPressureProbe(const Point<dim> &point)
+    : point_(point)
+  {}
+
+  template <int dim>
+  void PointPressureProbe<dim>::locate(const NavierStokes<dim> &solver)
   {
-    double value = 0, found = 0;
+    generation_ = solver.mesh_generation();
+    dofs_.clear();
+    weights_.clear();
+    const auto &fe = solver.fe();
     try
       {
-        const auto cell_and_point = GridTools::find_active_cell_around_point(mapping, dof_handler, point);
-        if (cell_and_point.first.state() == IteratorState::valid && cell_and_point.first->is_locally_owned())
-          {
-            const Quadrature<dim> q(GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second));
-            FEValues<dim>         fe_values(mapping, dof_handler.get_fe(), q, update_values);
-            fe_values.reinit(cell_and_point.first);
-            std::vector<double> p(1);
-            fe_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution, p);
-            value = p[0];
-            found = 1;
-          }
+        const auto [cell, unit_point] = GridTools::find_active_cell_around_point(solver.mapping(), solver.dof_handler(), point_);
+        if (cell.state() != IteratorState::valid || !cell->is_locally_owned())
+          return;
+        const Point<dim> inside = GeometryInfo<dim>::project_to_unit_cell(unit_point);
+        std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+        cell->get_dof_indices(cell_dofs);
+        for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
+          if (fe.system_to_component_index(k).first == dim)
+            {
+              dofs_.push_back(cell_dofs[k]);
+              weights_.push_back(fe.shape_value(k, inside));
+            }
       }
     catch (...)
       {
         // Not in this rank's part of the mesh.
       }
-    const MPI_Comm comm     = dof_handler.get_communicator();
-    const double   n_found  = Utilities::MPI::sum(found, comm);
-    return n_found > 0 ? Utilities::MPI::sum(value, comm) / n_found : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  template <int dim>
+  double PointPressureProbe<dim>::value(const NavierStokes<dim> &solver)
+  {
+    if (generation_ != solver.mesh_generation())
+      locate(solver);
+    double value = 0;
+    for (unsigned int i = 0; i < dofs_.size(); ++i)
+      value += weights_[i] * solver.solution()(dofs_[i]);
+    const double   found[2] = {dofs_.empty() ? 0.0 : 1.0, value};
+    double         total[2];
+    Utilities::MPI::sum(ArrayView<const double>(found, 2), solver.communicator(), ArrayView<double>(total, 2));
+    return total[0] > 0 ? total[1] / total[0] : std::numeric_limits<double>::quiet_NaN();
   }
 
   template <int dim>
@@ -179,12 +176,10 @@ namespace valsalva::fluid
   }
 
 #define INSTANTIATE(dim)                                                                                       \
-  template FlowDiagnostics compute_flow_diagnostics<dim>(const Mapping<dim> &, const DoFHandler<dim> &,      \
-                                                         const BlockVector &, const double);                  \
+  template FlowDiagnostics compute_flow_diagnostics<dim>(const NavierStokes<dim> &);                         \
+  template class PointPressureProbe<dim>;                                                                     \
   template BoundaryIntegrals integrate_over_boundary<dim>(const Mapping<dim> &, const DoFHandler<dim> &,     \
                                                           const BlockVector &, const types::boundary_id);     \
-  template double point_pressure<dim>(const Mapping<dim> &, const DoFHandler<dim> &, const BlockVector &,    \
-                                      const Point<dim> &);                                                    \
   template std::pair<double, double> compute_l2_errors<dim>(const Mapping<dim> &, const DoFHandler<dim> &,   \
                                                             const BlockVector &, const Function<dim> &);
   INSTANTIATE(2)

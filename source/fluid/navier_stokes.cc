@@ -411,6 +411,9 @@ namespace valsalva::fluid
     pressure_laplace_amg_.reset();
     pressure_mass_jacobi_.reset();
     dof_handler_.distribute_dofs(fe_);
+    ++mesh_generation_;
+    cell_geometry_.reset();
+    force_lifts_.clear();
     std::vector<unsigned int> block_of_component(dim + 1, 0);
     block_of_component[dim] = 1;
     DoFRenumbering::component_wise(dof_handler_, block_of_component);
@@ -758,7 +761,7 @@ namespace valsalva::fluid
     const bool newton     = linearization == Linearization::newton;
 
     const unsigned int     degree = parameters_.velocity_degree;
-    MomentumCellTerms<dim> terms(*mapping_, fe_, QGauss<dim>(degree + 1), cell_coefficients());
+    MomentumCellTerms<dim> terms(fe_, cell_geometry(), cell_coefficients());
     FEFaceValues<dim>      fe_face_values(*mapping_, fe_, QGauss<dim - 1>(degree + 1),
                                      update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
     const unsigned int n = fe_.n_dofs_per_cell();
@@ -813,7 +816,7 @@ namespace valsalva::fluid
   {
     const auto             coefficients = cell_coefficients();
     const unsigned int     degree       = parameters_.velocity_degree;
-    MomentumCellTerms<dim> terms(*mapping_, fe_, QGauss<dim>(degree + 1), coefficients);
+    MomentumCellTerms<dim> terms(fe_, cell_geometry(), coefficients);
     // The constant terms change with the mesh and the time step only (the matrix structure of
     // the constraints is the same at every step; only their values change).
     if (!constant_terms_valid_ || coefficients.mass != constant_terms_mass_)
@@ -1037,7 +1040,12 @@ namespace valsalva::fluid
     Assert(dt_ > 0, ExcInternalError());
     steady_     = false;
     bdf_alpha0_ = history_steps_ >= 1 ? 1.5 : 1.0;
-    make_constraints(new_time);
+    // The constraints of this mesh (made at the set-up of its DoFs) hold at every step unless a
+    // prescribed velocity changes with time.
+    if (boundary_conditions_.dirichlet_data_depend_on_time())
+      make_constraints(new_time);
+    else
+      boundary_conditions_.set_time(new_time);
     body_force_->set_time(new_time);
 
     // Convecting velocity and initial guess: w = 2 u^n - u^{n-1} (BDF2) or u^n (first step).
@@ -1258,6 +1266,45 @@ namespace valsalva::fluid
   }
 
   template <int dim>
+  const CellGeometryCache<dim> &NavierStokes<dim>::cell_geometry() const
+  {
+    if (!cell_geometry_)
+      cell_geometry_ = std::make_unique<CellGeometryCache<dim>>(*mapping_, dof_handler_,
+                                                               QGauss<dim>(parameters_.velocity_degree + 1));
+    return *cell_geometry_;
+  }
+
+  template <int dim>
+  const typename NavierStokes<dim>::ForceLift &NavierStokes<dim>::force_lift(const types::boundary_id id) const
+  {
+    if (const auto found = force_lifts_.find(id); found != force_lifts_.end())
+      return found->second;
+    // s = 1 at the DoFs on boundary id, 0 elsewhere (the same scalar s for every component k;
+    // taken from component 0).
+    ComponentMask mask(dim + 1, false);
+    mask.set(0, true);
+    const IndexSet on_boundary = DoFTools::extract_boundary_dofs(dof_handler_, mask, {id});
+    BlockVector    owned(owned_partitioning_, communicator());
+    for (const auto i : on_boundary)
+      if (dof_handler_.locally_owned_dofs().is_element(i))
+        owned(i) = 1.0;
+    owned.compress(VectorOperation::insert);
+    hanging_node_constraints_.distribute(owned);
+    ForceLift &lift = force_lifts_[id];
+    lift.lift.reinit(owned_partitioning_, relevant_partitioning_, communicator());
+    lift.lift = owned;
+    std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->at_boundary())
+        {
+          cell->get_dof_indices(dofs);
+          if (std::any_of(dofs.begin(), dofs.end(), [&](const auto i) { return lift.lift(i) != 0; }))
+            lift.cells.push_back(cell);
+        }
+    return lift;
+  }
+
+  template <int dim>
   Tensor<1, dim> NavierStokes<dim>::boundary_force(const types::boundary_id id) const
   {
     const double rho = parameters_.density, mu = parameters_.viscosity, gamma = parameters_.grad_div;
@@ -1273,64 +1320,48 @@ namespace valsalva::fluid
     const double w_self    = steady_ ? 1.0 : 0.0;
 
     Tensor<1, dim> force;
-    const QGauss<dim> quadrature(parameters_.velocity_degree + 1);
-    FEValues<dim>     fe_values(*mapping_, fe_, quadrature,
-                            update_values | update_gradients | update_quadrature_points | update_JxW_values);
-    const unsigned int n_q = quadrature.size();
+    if (!force_fe_values_) // its MappingQ data take longer to set up than the few cells to visit
+      force_fe_values_ = std::make_unique<FEValues<dim>>(*mapping_, fe_, QGauss<dim>(parameters_.velocity_degree + 1),
+                                                         update_values | update_gradients | update_quadrature_points |
+                                                           update_JxW_values);
+    FEValues<dim>        &fe_values = *force_fe_values_;
+    const unsigned int    n_q       = fe_values.n_quadrature_points;
     VelocityAtPoints<dim> u(n_q), u_n(n_q), u_nm1(n_q), v(n_q);
     std::vector<double>   p(n_q);
-    Vector<double>              f(dim);
-    std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+    Vector<double>        f(dim);
 
-    // The lifted unit vectors e_k: e_k s with s = 1 at the DoFs on boundary id, 0 elsewhere
-    // (the same scalar s for every component k; taken from component 0).
-    ComponentMask mask(dim + 1, false);
-    mask.set(0, true);
-    const IndexSet on_boundary = DoFTools::extract_boundary_dofs(dof_handler_, mask, {id});
-    BlockVector    lift(owned_partitioning_, communicator());
-    for (const auto i : on_boundary)
-      if (dof_handler_.locally_owned_dofs().is_element(i))
-        lift(i) = 1.0;
-    lift.compress(VectorOperation::insert);
-    hanging_node_constraints_.distribute(lift);
-    BlockVector lift_ghosted(owned_partitioning_, relevant_partitioning_, communicator());
-    lift_ghosted = lift;
-
-    Tensor<1, dim> residual;
-    for (const auto &cell : dof_handler_.active_cell_iterators())
-      if (cell->is_locally_owned() && cell->at_boundary())
-        {
-          cell->get_dof_indices(dofs);
-          if (std::none_of(dofs.begin(), dofs.end(), [&](const auto i) { return lift_ghosted(i) != 0; }))
-            continue;
-          fe_values.reinit(cell);
-          v.evaluate(fe_values, lift_ghosted);
-          u.evaluate(fe_values, solution_);
-          u_n.evaluate(fe_values, old_solution_);
-          u_nm1.evaluate(fe_values, older_solution_);
-          fe_values[pressure].get_function_values(solution_, p);
-          for (unsigned int q = 0; q < n_q; ++q)
-            {
-              Tensor<1, dim> r = rho * (d.a0 * u.value[q] - d.a_n * u_n.value[q] - d.a_nm1 * u_nm1.value[q]);
-              if (!has_zero_body_force_)
-                {
-                  body_force_->vector_value(fe_values.quadrature_point(q), f);
-                  for (unsigned int d = 0; d < dim; ++d)
-                    r[d] -= f[d];
-                }
-              if (!parameters_.stokes)
-                {
-                  const Tensor<1, dim> w      = w_self * u.value[q] + w_n * u_n.value[q] + w_nm1 * u_nm1.value[q];
-                  const double         div_w  = w_self * u.divergence[q] + w_n * u_n.divergence[q] + w_nm1 * u_nm1.divergence[q];
-                  r += rho * (u.gradient[q] * w + 0.5 * div_w * u.value[q]);
-                }
-              const double          s      = v.value[q][0];
-              const Tensor<1, dim> &grad_s = v.gradient[q][0];
-              // (r, e_k s) + mu (grad u, e_k grad s) + (gamma div u - p) d_k s, for each k
-              const Tensor<1, dim> a = r * s + mu * (u.gradient[q] * grad_s) + (gamma * u.divergence[q] - p[q]) * grad_s;
-              residual += a * fe_values.JxW(q);
-            }
-        }
+    const ForceLift &lift = force_lift(id);
+    Tensor<1, dim>   residual;
+    for (const auto &cell : lift.cells)
+      {
+        fe_values.reinit(cell);
+        v.evaluate(fe_values, lift.lift);
+        u.evaluate(fe_values, solution_);
+        u_n.evaluate(fe_values, old_solution_);
+        u_nm1.evaluate(fe_values, older_solution_);
+        fe_values[pressure].get_function_values(solution_, p);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            Tensor<1, dim> r = rho * (d.a0 * u.value[q] - d.a_n * u_n.value[q] - d.a_nm1 * u_nm1.value[q]);
+            if (!has_zero_body_force_)
+              {
+                body_force_->vector_value(fe_values.quadrature_point(q), f);
+                for (unsigned int d = 0; d < dim; ++d)
+                  r[d] -= f[d];
+              }
+            if (!parameters_.stokes)
+              {
+                const Tensor<1, dim> w      = w_self * u.value[q] + w_n * u_n.value[q] + w_nm1 * u_nm1.value[q];
+                const double         div_w  = w_self * u.divergence[q] + w_n * u_n.divergence[q] + w_nm1 * u_nm1.divergence[q];
+                r += rho * (u.gradient[q] * w + 0.5 * div_w * u.value[q]);
+              }
+            const double          s      = v.value[q][0];
+            const Tensor<1, dim> &grad_s = v.gradient[q][0];
+            // (r, e_k s) + mu (grad u, e_k grad s) + (gamma div u - p) d_k s, for each k
+            const Tensor<1, dim> a = r * s + mu * (u.gradient[q] * grad_s) + (gamma * u.divergence[q] - p[q]) * grad_s;
+            residual += a * fe_values.JxW(q);
+          }
+      }
     for (unsigned int k = 0; k < dim; ++k)
       force[k] = -Utilities::MPI::sum(residual[k], communicator());
     return force;

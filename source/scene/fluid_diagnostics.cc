@@ -79,6 +79,9 @@ namespace valsalva
   FluidMeasurements<dim>::FluidMeasurements(const DiagnosticsParameters<dim> &parameters, const double density)
     : parameters_(parameters)
     , density_(density)
+    , pressure_probes_(parameters.pressure_points.begin(), parameters.pressure_points.end())
+    , front_probe_(parameters.front)
+    , back_probe_(parameters.back)
   {}
 
   template <int dim>
@@ -119,8 +122,8 @@ namespace valsalva
     for (const auto id : parameters_.mean_pressure_ids)
       values.push_back(
         fluid::integrate_over_boundary(solver.mapping(), solver.dof_handler(), solver.solution(), id).mean_pressure);
-    for (const auto &p : parameters_.pressure_points)
-      values.push_back(fluid::point_pressure(solver.mapping(), solver.dof_handler(), solver.solution(), p));
+    for (auto &probe : pressure_probes_)
+      values.push_back(probe.value(solver));
     if (parameters_.cylinder_benchmark)
       {
         const auto c = cylinder_coefficients(solver, force_on(parameters_.cylinder_id));
@@ -139,9 +142,7 @@ namespace valsalva
     Coefficients c;
     c.drag = scale * force[0];
     c.lift = scale * force[1];
-    c.pressure_difference =
-      fluid::point_pressure(solver.mapping(), solver.dof_handler(), solver.solution(), parameters_.front) -
-      fluid::point_pressure(solver.mapping(), solver.dof_handler(), solver.solution(), parameters_.back);
+    c.pressure_difference = front_probe_.value(solver) - back_probe_.value(solver);
     return c;
   }
 

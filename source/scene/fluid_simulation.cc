@@ -578,8 +578,7 @@ namespace valsalva
 
         auto record_step = [&](const unsigned int step, const unsigned int iterations, const double step_time) {
           TimerOutput::Scope t(timer_, "diagnostics");
-          const auto d = fluid::compute_flow_diagnostics(solver_->mapping(), solver_->dof_handler(),
-                                                         solver_->solution(), fluid_parameters_.density);
+          const auto d = fluid::compute_flow_diagnostics(*solver_);
           AssertThrow(std::isfinite(d.kinetic_energy) && std::isfinite(d.max_velocity),
                       ExcSceneError("The fluid solution is not finite (NaN or Inf) at step " + std::to_string(step) +
                                     ", time " + std::to_string(solver_->time()) +

@@ -45,6 +45,8 @@ namespace valsalva::fluid
     BoundaryType type = BoundaryType::no_slip;
     /// Velocity for type velocity: dim+1 components (the last, for the pressure, is zero).
     std::shared_ptr<dealii::FunctionParser<dim>> velocity;
+    /// Whether the velocity expression uses the variable t.
+    bool velocity_depends_on_time = false;
     /// Normal traction -P n for type traction: P in dyn/cm^2.
     std::shared_ptr<dealii::FunctionParser<dim>> pressure;
     /// Backflow stabilisation factor beta in [0, 1] on traction and do-nothing boundaries.
@@ -92,6 +94,9 @@ namespace valsalva::fluid
     double traction_pressure(const dealii::types::boundary_id id, const dealii::Point<dim> &p) const;
 
     std::set<dealii::types::boundary_id> dirichlet_ids() const;
+    /// Whether a prescribed velocity changes with time (else the constraints of one mesh hold
+    /// at every step).
+    bool dirichlet_data_depend_on_time() const;
     std::set<dealii::types::boundary_id> traction_ids() const;
     std::set<dealii::types::boundary_id> ids_of_type(const BoundaryType type) const;
     /// Non-Dirichlet ids with zero tangential velocity.

@@ -20,11 +20,10 @@ namespace valsalva::fluid
     double volume         = 0; ///< measure of the domain
   };
 
+  /// The diagnostics of @p solver's current solution (one pass over the cells, on the solver's
+  /// cached cell geometry).
   template <int dim>
-  FlowDiagnostics compute_flow_diagnostics(const dealii::Mapping<dim>    &mapping,
-                                           const dealii::DoFHandler<dim> &dof_handler,
-                                           const BlockVector             &solution,
-                                           const double                   density);
+  FlowDiagnostics compute_flow_diagnostics(const NavierStokes<dim> &solver);
 
   struct BoundaryIntegrals
   {
@@ -39,12 +38,28 @@ namespace valsalva::fluid
                                             const BlockVector               &solution,
                                             const dealii::types::boundary_id id);
 
-  /// The pressure at @p point (found on whichever rank owns it); NaN if outside the mesh.
+  /// The pressure at a fixed point, measured at every step: the cell around the point (on
+  /// whichever rank owns it) and the pressure shape functions' values there are found once per
+  /// mesh (NavierStokes::mesh_generation()), so that a step only sums DoF values.
   template <int dim>
-  double point_pressure(const dealii::Mapping<dim>    &mapping,
-                        const dealii::DoFHandler<dim> &dof_handler,
-                        const BlockVector             &solution,
-                        const dealii::Point<dim>      &point);
+  class PointPressureProbe
+  {
+  public:
+    explicit PointPressureProbe(const dealii::Point<dim> &point);
+    /// The pressure of @p solver's solution at the point, on every rank; NaN if the point is
+    /// outside the mesh. Collective.
+    double value(const NavierStokes<dim> &solver);
+
+  private:
+    void locate(const NavierStokes<dim> &solver);
+
+    dealii::Point<dim> point_;
+    unsigned int       generation_ = dealii::numbers::invalid_unsigned_int;
+    /// Global pressure DoFs of the point's cell and their shape functions' values at the point
+    /// (empty on the ranks that do not own the cell).
+    std::vector<dealii::types::global_dof_index> dofs_;
+    std::vector<double>                          weights_;
+  };
 
   /// L2 errors of velocity and pressure against an exact (u, p) with dim+1 components; the
   /// pressure error is taken after removing the mean difference (pressure is defined up to a

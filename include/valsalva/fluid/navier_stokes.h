@@ -15,6 +15,7 @@
  * iteration counts stay bounded as h and dt shrink.
  */
 #include <valsalva/fluid/boundary_conditions.h>
+#include <valsalva/fluid/cell_geometry.h>
 #include <valsalva/fluid/cell_terms.h>
 #include <valsalva/fluid/component_block_adder.h>
 
@@ -23,6 +24,7 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_block_sparse_matrix.h>
@@ -146,6 +148,13 @@ namespace valsalva::fluid
     dealii::Tensor<1, dim> boundary_force(const dealii::types::boundary_id id) const;
 
     const dealii::DoFHandler<dim> &dof_handler() const { return dof_handler_; }
+    /// JxW, inverse Jacobians and points of the locally owned cells at the velocity's
+    /// quadrature rule (QGauss(velocity degree + 1)), computed at the first call after each
+    /// setup of the DoFs.
+    const CellGeometryCache<dim> &cell_geometry() const;
+    /// Counts the setups of the DoFs: what others cache about the mesh or the DoF numbering is
+    /// valid while this number stays the same.
+    unsigned int mesh_generation() const { return mesh_generation_; }
     /// Hanging-node constraints only: an external force is condensed with these.
     const dealii::AffineConstraints<double> &hanging_node_constraints() const { return hanging_node_constraints_; }
     /// The locally owned velocity and pressure DoFs (block layout of solution()).
@@ -280,5 +289,17 @@ namespace valsalva::fluid
     /// BDF coefficients of the last system: du/dt ~ (a0 u - rhs_history) / dt.
     double bdf_alpha0_ = 0;
     bool   steady_     = false;
+
+    unsigned int                                   mesh_generation_ = 0;
+    mutable std::unique_ptr<CellGeometryCache<dim>> cell_geometry_;
+    /// boundary_force()'s lifted unit function s of a boundary id and the cells where it is not zero.
+    struct ForceLift
+    {
+      BlockVector                                                  lift; // ghosted
+      std::vector<typename dealii::DoFHandler<dim>::active_cell_iterator> cells;
+    };
+    const ForceLift                                 &force_lift(const dealii::types::boundary_id id) const;
+    mutable std::map<dealii::types::boundary_id, ForceLift> force_lifts_;
+    mutable std::unique_ptr<dealii::FEValues<dim>>         force_fe_values_;
   };
 } // namespace valsalva::fluid

@@ -4,6 +4,7 @@
  * mean pressures on boundary ids, point pressures, and the Schäfer-Turek cylinder benchmark
  * quantities (c_D, c_L, Δp; and for periodic flow the Strouhal number and the maxima).
  */
+#include <valsalva/fluid/flow_quantities.h>
 #include <valsalva/fluid/navier_stokes.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -52,6 +53,9 @@ namespace valsalva
   private:
     const DiagnosticsParameters<dim> &parameters_;
     const double                      density_;
+    // Measuring does not change what is measured; the probes only remember where their points are.
+    mutable std::vector<fluid::PointPressureProbe<dim>> pressure_probes_;
+    mutable fluid::PointPressureProbe<dim>              front_probe_, back_probe_;
   };
 
   /// Strouhal number and maxima of periodic cylinder flow from the time series of c_D and c_L
