@@ -649,25 +649,39 @@ namespace valsalva::coupling
         const QGauss<dim> quadrature = kernel_quadrature();
         FEValues<dim>     values(fluid_mapping_, fe, quadrature, update_values | update_quadrature_points | update_JxW_values);
         u.resize(quadrature.size());
-        std::vector<double> K;
+        std::vector<double>       K, reached_weights, point_sums;
+        std::vector<unsigned int> reached_points;
         for (const auto &c : candidates_)
           {
             if (is_box(c) && c.reached.empty())
               continue;
             values.reinit(c.cell);
-            bool evaluated = false; // the velocity is evaluated only on cells that a kernel reaches
+            // The weights of all the points the cell's kernels reach, then the sums with the
+            // quadrature points outermost: each point's sum still runs over q in order (the same
+            // result to the bit), but the points' sums are independent, so they proceed in
+            // parallel instead of waiting on one addition after another (one point at a time,
+            // this loop was 14% of the 3D demo).
+            reached_points.clear();
+            reached_weights.clear();
             for_each_weighted_point(c, values, K, [&](const unsigned int l, const std::vector<double> &W) {
-              if (!evaluated)
-                {
-                  values[velocity].get_function_values(solution, u);
-                  evaluated = true;
-                }
-              Tensor<1, dim> sum;
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                sum += W[q] * u[q];
-              for (unsigned int d = 0; d < dim; ++d)
-                sums[l * dim + d] += sum[d];
+              reached_points.push_back(l);
+              reached_weights.insert(reached_weights.end(), W.begin(), W.end());
             });
+            if (reached_points.empty()) // the velocity is evaluated only on cells that a kernel reaches
+              continue;
+            values[velocity].get_function_values(solution, u);
+            const unsigned int n_reached = reached_points.size(), n_q = quadrature.size();
+            point_sums.assign(n_reached * dim, 0.0);
+            for (unsigned int q = 0; q < n_q; ++q)
+              for (unsigned int p = 0; p < n_reached; ++p)
+                {
+                  const double w = reached_weights[p * n_q + q];
+                  for (unsigned int d = 0; d < dim; ++d)
+                    point_sums[p * dim + d] += w * u[q][d];
+                }
+            for (unsigned int p = 0; p < n_reached; ++p)
+              for (unsigned int d = 0; d < dim; ++d)
+                sums[reached_points[p] * dim + d] += point_sums[p * dim + d];
           }
       }
     std::vector<Tensor<1, dim>> result(points_.n_points());
