@@ -16,7 +16,8 @@ from pathlib import Path
 
 REFERENCE_DRAG = 5.57953523384
 ROOT = Path(__file__).resolve().parent.parent
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_2d1"
 
 

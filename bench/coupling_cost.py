@@ -19,9 +19,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import short_variant  # noqa: E402
+from study_tools import executable, short_variant  # noqa: E402
 
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_coupling_cost"
 PHASES = ["fluid solve", "coupling: forces", "coupling: spreading", "coupling: interpolation",
           "coupling: points and search", "refinement", "output", "diagnostics"]

@@ -25,7 +25,8 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_coupling_rings"
 LAPLACE = 145.5128
 KERNELS = ["variational", "IB_3", "IB_4", "IB_6"]

@@ -35,9 +35,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import flow_volumes, plot_differences_against_time  # noqa: E402
+from study_tools import executable, flow_volumes, plot_differences_against_time  # noqa: E402
 
-VALSALVA = Path(os.environ.get("VALSALVA_BINARY", ROOT / "build" / "app" / "valsalva"))
+VALSALVA = executable("valsalva")
 LEAFLETS_WITH_GRID = "--leaflets-with-grid" in sys.argv
 WORK = ROOT / "output" / ("bench_demo_3d_accuracy" + ("_leaflets" if LEAFLETS_WITH_GRID else ""))
 DOC = "accuracy-cost-demo-3d" + ("-leaflets" if LEAFLETS_WITH_GRID else "")

@@ -21,7 +21,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_leaflets_diastole"
 
 

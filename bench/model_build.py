@@ -31,7 +31,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 ROOT = Path(__file__).resolve().parent.parent
-MODEL = ROOT / "build" / "app" / "valsalva-model"
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+MODEL = executable("valsalva-model")
 WORK = ROOT / "output" / "bench_model"
 # The phantom's analytic diameters: annulus (circle), sinuses (max over z of r(z,0) + r(z,pi),
 # printed by tests/image/model_phantom), STJ (circle).

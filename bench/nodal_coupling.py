@@ -28,9 +28,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import flow_volumes  # noqa: E402
+from study_tools import executable, flow_volumes  # noqa: E402
 
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_nodal_coupling"
 END = 0.3
 RUNS_2D = [  # tag, coupling points, leaflet refinement

@@ -22,7 +22,8 @@ import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-VALSALVA = Path(os.environ.get("VALSALVA_BINARY", ROOT / "build" / "app" / "valsalva"))
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_preconditioner"
 STEPS = 40
 

@@ -32,7 +32,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-VALSALVA = Path(os.environ.get("VALSALVA_BINARY", ROOT / "build" / "app" / "valsalva"))
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+VALSALVA = executable("valsalva")
 STEP35_SOURCE = Path("/usr/share/doc/libdeal.ii-doc/examples/step-35")
 STEP35_BUILD = ROOT / "build" / "bench" / "step-35"
 WORK = ROOT / "output" / "bench_step35"

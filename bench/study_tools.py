@@ -1,6 +1,18 @@
-"""Helpers shared by the benches: a scene's short variant, flow volumes, the closing volume, and the
-error-against-time plot."""
+"""Helpers shared by the benches: the executables, a scene's short variant, flow volumes, the
+closing volume, and the error-against-time plot."""
+import os
 import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+BINARY_VARIABLES = {"valsalva": "VALSALVA_BINARY", "valsalva-model": "VALSALVA_MODEL_BINARY"}
+
+
+def executable(name):
+    """build/app/<name> (valsalva or valsalva-model), or the file the environment variable
+    VALSALVA_BINARY (or VALSALVA_MODEL_BINARY) names: a copy of a build, so that a long bench
+    can go on while the tree is rebuilt."""
+    return Path(os.environ.get(BINARY_VARIABLES[name], ROOT / "build" / "app" / name))
 
 
 def short_variant(text, output_directory, end_time, edits=()):

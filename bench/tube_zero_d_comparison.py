@@ -27,7 +27,8 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 
 ROOT = Path(__file__).resolve().parent.parent
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_tube"
 MMHG = 1333.2239
 MU, LENGTH = 5.0, 6.5

@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH  # noqa: E402
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import closing_volume  # noqa: E402
+from study_tools import executable, closing_volume  # noqa: E402
 
 OUTPUT = ROOT / "output" / "valve_2d"
 CYCLE = 0.8  # s, the scene's Circulation/Cycle duration
@@ -31,7 +31,7 @@ CYCLE = 0.8  # s, the scene's Circulation/Cycle duration
 
 def run(ranks):
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    command = [str(ROOT / "build" / "app" / "valsalva"), "prm/valve_2d.prm"]
+    command = [str(executable("valsalva")), "prm/valve_2d.prm"]
     if ranks > 1:
         command = ["mpirun", "-np", str(ranks)] + command
     subprocess.run(command, cwd=ROOT, check=True, env=env)

@@ -24,9 +24,9 @@ sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import flow_volumes, plot_differences_against_time  # noqa: E402
+from study_tools import executable, flow_volumes, plot_differences_against_time  # noqa: E402
 
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_valve_2d_accuracy"
 END = 0.3
 RUNS = [  # tag, spacing, kernel

@@ -18,10 +18,11 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 
-VALSALVA = ROOT / "build" / "app" / "valsalva"
+VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_valve_2d_designs"
 END = 0.5
 DESIGNS = [  # tag, what, valve_2d_scene arguments
