@@ -15,6 +15,7 @@ displacement at the end, the peak speed, the leaflets' largest node gap in Euler
 doc/accuracy-cost-demo-3d.md and doc/accuracy-cost-demo-3d.png.
 
     bench/demo_3d_accuracy.py [--reuse] [--grids 8,12,16] [--also-dt 12:5e-5] [--leaflets-with-grid]
+                              [--leaflet-kernel IB_4]
                               (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about an hour on this machine's 2 cores.
 
@@ -22,6 +23,9 @@ n = 16 takes about an hour on this machine's 2 cores.
 tetrahedra) at n = 8 [the demo's] and n/8 times as many across and up at the others, so that
 their nodes keep the same gap in Eulerian spacings: each n builds its own model from
 prm/model/aortic_root_ct.prm. It writes doc/accuracy-cost-demo-3d-leaflets.md/.png instead.
+--leaflet-kernel K gives the leaflets the delta kernel K (IB_3, IB_4, ...) instead of IB_6, to
+tell the kernel's width (6 spacings, 2 cm at n = 8) from the grid's spacing; it writes
+doc/accuracy-cost-demo-3d[-leaflets]-ib-4.md/.png (for K = IB_4).
 The environment variable VALSALVA_BINARY runs another build of valsalva (a copy, so that the
 library can be rebuilt meanwhile).
 """
@@ -39,8 +43,11 @@ from study_tools import executable, flow_volumes, plot_differences_against_time 
 
 VALSALVA = executable("valsalva")
 LEAFLETS_WITH_GRID = "--leaflets-with-grid" in sys.argv
-WORK = ROOT / "output" / ("bench_demo_3d_accuracy" + ("_leaflets" if LEAFLETS_WITH_GRID else ""))
-DOC = "accuracy-cost-demo-3d" + ("-leaflets" if LEAFLETS_WITH_GRID else "")
+# --leaflet-kernel K: the leaflets' delta kernel instead of the scene's IB_6 (the wall keeps IB_3).
+LEAFLET_KERNEL = sys.argv[sys.argv.index("--leaflet-kernel") + 1] if "--leaflet-kernel" in sys.argv else None
+SUFFIX = ("_leaflets" if LEAFLETS_WITH_GRID else "") + (f"_{LEAFLET_KERNEL.lower()}" if LEAFLET_KERNEL else "")
+WORK = ROOT / "output" / ("bench_demo_3d_accuracy" + SUFFIX)
+DOC = "accuracy-cost-demo-3d" + SUFFIX.replace("_", "-")
 END = 0.075
 # Grid n -> time step: dt shrinks with the spacing (at dt = 2e-4 s the wall's energy grows
 # exponentially from t = 0.062 s at n = 12), keeping 0.075 s a whole number of steps.
@@ -70,6 +77,9 @@ def scene(n, dt):
         model = leaflet_model(n)
         text = re.sub(r"set Model( *)= prm/model/aortic_root_ct.prm", rf"set Model\1= {model}", text)
         text = text.replace("output/model/aortic_root_ct/", f"{WORK / f'model-n{n}'}/")
+    if LEAFLET_KERNEL:
+        assert text.count("set Kernel         = IB_6") == 3, "the demo's three leaflets are expected to use IB_6"
+        text = text.replace("set Kernel         = IB_6", f"set Kernel         = {LEAFLET_KERNEL}")
     return re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
 
 
@@ -135,7 +145,8 @@ def main():
     reference = max(completed, key=lambda r: (r["n"], -r["dt"]))
     lines = ["# Accuracy against cost: the 3D aortic-root demo", "",
              f"`bench/demo_3d_accuracy.py`: `prm/aortic_root_demo.prm` from t = 0.05 to {END} s on n x n x 2n Q2 cells, "
-             "dt 2e-4 s at n = 8, 1.25e-4 s at 12 and 5e-5 s at 16, leaflets at their nodes, 2 ranks, one run at a time on the machine of doc/performance.md"
+             "dt 2e-4 s at n = 8, 1.25e-4 s at 12 and 5e-5 s at 16, leaflets at their nodes"
+             + (f" with the {LEAFLET_KERNEL} kernel (the scene: IB_6)" if LEAFLET_KERNEL else "") + ", 2 ranks, one run at a time on the machine of doc/performance.md"
              + (" (--reuse: a run whose scene is unchanged is read from an earlier invocation)" if "--reuse" in sys.argv else
                 ", all in one invocation") + f". Reference: n = {reference['n']} at dt {reference['dt']:g} s, the finest grid at its smallest step; differences from it in brackets.", "",
              "| n | Q2 node spacing (cm) | dt (s) | DoFs | largest leaflet node gap (spacings) | wall time (s) | "
