@@ -1,6 +1,5 @@
 #include <valsalva/fluid/cell_terms.h>
 
-
 namespace valsalva::fluid
 {
   using namespace dealii;
@@ -69,9 +68,9 @@ namespace valsalva::fluid
                                       const TrilinosWrappers::MPI::BlockVector              *history)
   {
     cell->get_dof_indices(dofs_);
-    JxW_                   = geometry_.JxW(*cell);
-    points_                = geometry_.points(*cell);
-    inverse_jacobians_     = geometry_.inverse_jacobians(*cell);
+    JxW_               = geometry_.JxW(*cell);
+    points_            = geometry_.points(*cell);
+    inverse_jacobians_ = geometry_.inverse_jacobians(*cell);
     // Each scalar function's gradient once: it is the same for every velocity component.
     for (unsigned int q = 0; q < n_q_; ++q)
       for (unsigned int a = 0; a < n_scalar_; ++a)
