@@ -47,6 +47,9 @@ LEAFLETS_WITH_GRID = "--leaflets-with-grid" in sys.argv
 LEAFLET_KERNEL = sys.argv[sys.argv.index("--leaflet-kernel") + 1] if "--leaflet-kernel" in sys.argv else None
 SUFFIX = ("_leaflets" if LEAFLETS_WITH_GRID else "") + (f"_{LEAFLET_KERNEL.lower()}" if LEAFLET_KERNEL else "")
 WORK = ROOT / "output" / ("bench_demo_3d_accuracy" + SUFFIX)
+# The leaflet models refined with the grid, built on first use, shared by the kernel variants
+# and bench/demo_3d_sealing.py.
+MODEL_WORK = ROOT / "output" / "bench_demo_3d_accuracy_leaflets"
 DOC = "accuracy-cost-demo-3d" + SUFFIX.replace("_", "-")
 END = 0.075
 # Grid n -> time step: dt shrinks with the spacing (at dt = 2e-4 s the wall's energy grows
@@ -67,19 +70,23 @@ def tag(n, dt):
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-def scene(n, dt):
+def scene(n, dt, start=None, end=END, work=WORK, leaflets_with_grid=LEAFLETS_WITH_GRID, kernel=LEAFLET_KERNEL):
+    """The demo's scene on n x n x 2n cells with step dt, from start (the demo's if None) to end,
+    its output in work/<tag>; leaflets_with_grid takes the leaflets of leaflet_model(n)."""
     text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
     text = text.replace("set Generator arguments = 8, 8, 16 :", f"set Generator arguments = {n}, {n}, {2 * n} :")
-    text = re.sub(r"set End time *=.*", f"set End time   = {END}", text)
+    if start is not None:
+        text = re.sub(r"set Start time *=.*", f"set Start time = {start}", text)
+    text = re.sub(r"set End time *=.*", f"set End time   = {end}", text)
     text = re.sub(r"set Time step *=.*", f"set Time step  = {dt}", text)
-    text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / tag(n, dt)}", text)
-    if LEAFLETS_WITH_GRID:
+    text = re.sub(r"set Output directory *=.*", f"set Output directory = {work / tag(n, dt)}", text)
+    if leaflets_with_grid:
         model = leaflet_model(n)
         text = re.sub(r"set Model( *)= prm/model/aortic_root_ct.prm", rf"set Model\1= {model}", text)
-        text = text.replace("output/model/aortic_root_ct/", f"{WORK / f'model-n{n}'}/")
-    if LEAFLET_KERNEL:
+        text = text.replace("output/model/aortic_root_ct/", f"{MODEL_WORK / f'model-n{n}'}/")
+    if kernel:
         assert text.count("set Kernel         = IB_6") == 3, "the demo's three leaflets are expected to use IB_6"
-        text = text.replace("set Kernel         = IB_6", f"set Kernel         = {LEAFLET_KERNEL}")
+        text = text.replace("set Kernel         = IB_6", f"set Kernel         = {kernel}")
     return re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
 
 
@@ -91,9 +98,10 @@ def leaflet_model(n):
     """The shipped model with leaflets of n/8 times the demo's cells across and up."""
     text = (ROOT / "prm" / "model" / "aortic_root_ct.prm").read_text()
     text = re.sub(r"set Cells( *)=.*", rf"set Cells\1= {leaflet_cells(n)}", text)
-    text = re.sub(r"set Folder( *)=.*", rf"set Folder\1= {WORK / f'model-n{n}'}", text)
+    text = re.sub(r"set Folder( *)=.*", rf"set Folder\1= {MODEL_WORK / f'model-n{n}'}", text)
     text = re.sub(r"set Pictures( *)=.*", r"set Pictures\1= false", text)
-    model = WORK / f"model-n{n}.prm"
+    MODEL_WORK.mkdir(parents=True, exist_ok=True)
+    model = MODEL_WORK / f"model-n{n}.prm"
     model.write_text(text)
     return model
 
@@ -103,25 +111,31 @@ def settings(text):
     return [line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#")]
 
 
-def run(n, dt):
-    text = scene(n, dt)
-    prm = WORK / f"{tag(n, dt)}.prm"
-    folder = WORK / tag(n, dt)
+def run_scene(text, work, name):
+    """Runs the scene text as work/<name>.prm on 2 ranks (with --reuse, unless an earlier run of
+    the same settings completed) and returns its summary, log and timeseries rows."""
+    prm, folder, log_file = work / f"{name}.prm", work / name, work / f"{name}.log"
     summary_file = folder / "summary.json"
-    log_file = WORK / f"{tag(n, dt)}.log"
     if not ("--reuse" in sys.argv and prm.exists() and settings(prm.read_text()) == settings(text) and summary_file.exists()):
+        work.mkdir(parents=True, exist_ok=True)
         prm.write_text(text)
         with open(log_file, "w") as log:
             subprocess.run(["mpirun", "-np", "2", str(VALSALVA), str(prm)], cwd=ROOT, env=MPI_ENV, stdout=log,
                            stderr=subprocess.STDOUT)
     summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
+    completed = summary["status"] == "completed"
+    rows = list(csv.DictReader(open(folder / "timeseries.csv"))) if completed else []
+    return summary, log_file.read_text() if log_file.exists() else "", rows
+
+
+def run(n, dt):
+    summary, log, rows = run_scene(scene(n, dt), WORK, tag(n, dt))
     row = dict(n=n, status=summary["status"], wall=summary.get("wall_time", 0), dofs=summary.get("dofs", 0),
                spacing=5.5 / n / 2, dt=dt)
     if summary["status"] != "completed":
         row["error"] = summary.get("error", "no summary").strip()[:200]
         return row
-    gaps = [float(g) for g in re.findall(r"largest node gap ([0-9.]+) Eulerian", log_file.read_text())]
-    rows = list(csv.DictReader(open(folder / "timeseries.csv")))
+    gaps = [float(g) for g in re.findall(r"largest node gap ([0-9.]+) Eulerian", log)]
     t = [float(r["time"]) for r in rows]
     q = [float(r["Q_in"]) for r in rows]
     forward, backward = flow_volumes(t, q)

@@ -81,6 +81,39 @@ namespace valsalva::fluid
   }
 
   template <int dim>
+  Tensor<1, dim> traction_force(const Mapping<dim>      &mapping,
+                                const DoFHandler<dim>   &dof_handler,
+                                const BlockVector       &solution,
+                                const types::boundary_id id,
+                                const double             viscosity)
+  {
+    const auto           &fe = dof_handler.get_fe();
+    const QGauss<dim - 1> quadrature(fe.degree + 1);
+    FEFaceValues<dim>     fe_face_values(mapping, fe, quadrature,
+                                     update_values | update_gradients | update_normal_vectors | update_JxW_values);
+    std::vector<Tensor<2, dim>> grad_u(quadrature.size());
+    std::vector<double>         p(quadrature.size());
+    Tensor<1, dim>              force;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && face->boundary_id() == id)
+            {
+              fe_face_values.reinit(cell, face);
+              fe_face_values[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad_u);
+              fe_face_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution, p);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  const Tensor<1, dim> &n = fe_face_values.normal_vector(q);
+                  force += (p[q] * n - viscosity * ((grad_u[q] + transpose(grad_u[q])) * n)) * fe_face_values.JxW(q);
+                }
+            }
+    for (unsigned int d = 0; d < dim; ++d)
+      force[d] = Utilities::MPI::sum(force[d], dof_handler.get_communicator());
+    return force;
+  }
+
+  template <int dim>
   PointPressureProbe<dim>::PointPressureProbe(const Point<dim> &point)
     : point_(point)
   {}
@@ -180,6 +213,8 @@ namespace valsalva::fluid
   template class PointPressureProbe<dim>;                                                                     \
   template BoundaryIntegrals integrate_over_boundary<dim>(const Mapping<dim> &, const DoFHandler<dim> &,     \
                                                           const BlockVector &, const types::boundary_id);     \
+  template Tensor<1, dim> traction_force<dim>(const Mapping<dim> &, const DoFHandler<dim> &, const BlockVector &, \
+                                             const types::boundary_id, const double);                         \
   template std::pair<double, double> compute_l2_errors<dim>(const Mapping<dim> &, const DoFHandler<dim> &,   \
                                                             const BlockVector &, const Function<dim> &);
   INSTANTIATE(2)

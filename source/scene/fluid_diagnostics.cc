@@ -17,6 +17,11 @@ namespace valsalva
     prm.enter_subsection("Diagnostics");
     prm.declare_entry("Force boundary ids", "", Patterns::Anything(),
                       "Boundary ids whose force (dyn; dyn/cm in 2d) goes to timeseries.csv.");
+    prm.declare_entry("Force evaluation", "volume", Patterns::Selection("volume|surface traction"),
+                      "How boundary forces (and c_D, c_L) are computed: 'volume', the momentum "
+                      "residual tested with a lifted unit vector (converges at the rate of the "
+                      "energy norm squared); 'surface traction', the integral of the Cauchy "
+                      "traction over the boundary faces (converges more slowly; a cross-check).");
     prm.declare_entry("Flux boundary ids", "", Patterns::Anything(),
                       "Boundary ids whose outward flux int u.n (ml/s; cm^2/s in 2d) goes to timeseries.csv.");
     prm.declare_entry("Mean pressure boundary ids", "", Patterns::Anything(),
@@ -46,6 +51,7 @@ namespace valsalva
   {
     prm.enter_subsection("Diagnostics");
     force_ids         = parse_boundary_ids("Diagnostics/Force boundary ids", prm.get("Force boundary ids"));
+    surface_traction_force = prm.get("Force evaluation") == "surface traction";
     flux_ids          = parse_boundary_ids("Diagnostics/Flux boundary ids", prm.get("Flux boundary ids"));
     mean_pressure_ids = parse_boundary_ids("Diagnostics/Mean pressure boundary ids", prm.get("Mean pressure boundary ids"));
     pressure_points   = parse_points<dim>("Diagnostics/Pressure points", prm.get("Pressure points"));
@@ -111,7 +117,10 @@ namespace valsalva
     std::map<types::boundary_id, Tensor<1, dim>> forces; // each boundary's force once per step
     auto force_on = [&](const types::boundary_id id) -> const Tensor<1, dim> & {
       if (forces.count(id) == 0)
-        forces[id] = solver.boundary_force(id);
+        forces[id] = parameters_.surface_traction_force ?
+                       fluid::traction_force(solver.mapping(), solver.dof_handler(), solver.solution(), id,
+                                             solver.parameters().viscosity) :
+                       solver.boundary_force(id);
       return forces[id];
     };
     for (const auto id : parameters_.force_ids)

@@ -38,6 +38,17 @@ namespace valsalva::fluid
                                             const BlockVector               &solution,
                                             const dealii::types::boundary_id id);
 
+  /// Force exerted by the fluid on boundary @p id (dyn, or dyn/cm in 2D) from the surface
+  /// traction: int (p n - mu (grad u + grad u^T) n) over the boundary faces, n the fluid's outward
+  /// normal. An independent check of NavierStokes::boundary_force (the volume form), which
+  /// converges faster; the two agree as the mesh is refined.
+  template <int dim>
+  dealii::Tensor<1, dim> traction_force(const dealii::Mapping<dim>      &mapping,
+                                        const dealii::DoFHandler<dim>   &dof_handler,
+                                        const BlockVector               &solution,
+                                        const dealii::types::boundary_id id,
+                                        const double                     viscosity);
+
   /// The pressure at a fixed point, measured at every step: the cell around the point (on
   /// whichever rank owns it) and the pressure shape functions' values there are found once per
   /// mesh (NavierStokes::mesh_generation()), so that a step only sums DoF values.

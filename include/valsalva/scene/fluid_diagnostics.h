@@ -21,6 +21,8 @@ namespace valsalva
     std::vector<dealii::types::boundary_id> force_ids, flux_ids, mean_pressure_ids;
     std::vector<dealii::Point<dim>>         pressure_points;
     std::string                             exact_solution; ///< "u; v; [w;] p" or empty
+    /// forces from the surface traction instead of the volume form (Force evaluation)
+    bool surface_traction_force = false;
 
     bool                       cylinder_benchmark = false;
     dealii::types::boundary_id cylinder_id        = 2;
