@@ -10,6 +10,24 @@ namespace valsalva::fluid
 {
   using namespace dealii;
 
+  namespace
+  {
+    /// Calls visit() with @p fe_face_values reinitialised on each locally owned face of boundary @p id.
+    template <int dim, typename Visit>
+    void for_each_boundary_face(const DoFHandler<dim> &dof_handler, const types::boundary_id id,
+                                FEFaceValues<dim> &fe_face_values, const Visit &visit)
+    {
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary() && face->boundary_id() == id)
+              {
+                fe_face_values.reinit(cell, face);
+                visit();
+              }
+    }
+  } // namespace
+
   template <int dim>
   FlowDiagnostics compute_flow_diagnostics(const NavierStokes<dim> &solver)
   {
@@ -57,21 +75,16 @@ namespace valsalva::fluid
     std::vector<Tensor<1, dim>> u(quadrature.size());
     std::vector<double>         p(quadrature.size());
     double                      area = 0, flux = 0, pressure = 0;
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const auto &face : cell->face_iterators())
-          if (face->at_boundary() && face->boundary_id() == id)
-            {
-              fe_face_values.reinit(cell, face);
-              fe_face_values[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
-              fe_face_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution, p);
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                {
-                  area += fe_face_values.JxW(q);
-                  flux += u[q] * fe_face_values.normal_vector(q) * fe_face_values.JxW(q);
-                  pressure += p[q] * fe_face_values.JxW(q);
-                }
-            }
+    for_each_boundary_face(dof_handler, id, fe_face_values, [&]() {
+      fe_face_values[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+      fe_face_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution, p);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+        {
+          area += fe_face_values.JxW(q);
+          flux += u[q] * fe_face_values.normal_vector(q) * fe_face_values.JxW(q);
+          pressure += p[q] * fe_face_values.JxW(q);
+        }
+    });
     const MPI_Comm    comm = dof_handler.get_communicator();
     BoundaryIntegrals b;
     b.area          = Utilities::MPI::sum(area, comm);
@@ -94,20 +107,15 @@ namespace valsalva::fluid
     std::vector<Tensor<2, dim>> grad_u(quadrature.size());
     std::vector<double>         p(quadrature.size());
     Tensor<1, dim>              force;
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const auto &face : cell->face_iterators())
-          if (face->at_boundary() && face->boundary_id() == id)
-            {
-              fe_face_values.reinit(cell, face);
-              fe_face_values[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad_u);
-              fe_face_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution, p);
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                {
-                  const Tensor<1, dim> &n = fe_face_values.normal_vector(q);
-                  force += (p[q] * n - viscosity * ((grad_u[q] + transpose(grad_u[q])) * n)) * fe_face_values.JxW(q);
-                }
-            }
+    for_each_boundary_face(dof_handler, id, fe_face_values, [&]() {
+      fe_face_values[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad_u);
+      fe_face_values[FEValuesExtractors::Scalar(dim)].get_function_values(solution, p);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+        {
+          const Tensor<1, dim> &n = fe_face_values.normal_vector(q);
+          force += (p[q] * n - viscosity * ((grad_u[q] + transpose(grad_u[q])) * n)) * fe_face_values.JxW(q);
+        }
+    });
     for (unsigned int d = 0; d < dim; ++d)
       force[d] = Utilities::MPI::sum(force[d], dof_handler.get_communicator());
     return force;
