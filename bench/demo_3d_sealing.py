@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""Does the closed 3D valve hold the full diastolic load, and at which grid? The aortic-root demo
+(prm/aortic_root_demo.prm) started in late diastole, t = 0.60 s, where the LV pressure is
+5 mmHg against the Windkessel's 80 mmHg: the valve, meshed closed, takes 75 mmHg at once and
+must hold it. Run for 20 ms (or to --end) on n x n x 2n Q2 cells (n = 8 [the demo], 12, 16), the leaflet meshes
+refined with the grid (bench/demo_3d_accuracy.py --leaflets-with-grid's models), dt half that
+study's, 2 ranks, one run at a time.
+
+For each grid: the backflow volume of the window, the backflow over its last 5 ms (the leak
+through the closed valve once the leaflets have stopped moving: their speed is reported), and
+that rate times a 0.5 s diastole, against the goal of under 1 ml per beat. Writes doc/demo-3d-sealing.md.
+
+    bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68]
+                             (from the repository root, after scripts/run-demo built the model)
+n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
+"""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import demo_3d_accuracy as study  # noqa: E402
+from study_tools import flow_volumes  # noqa: E402
+
+START, TAIL = 0.60, 0.005
+# --end T: a longer window (the leaflets take about 35 ms to settle under the load).
+END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0.62
+# Under the full load the Driessen leaflets stiffen (c up to about 900 kPa where the fibres
+# stretch), and their thin-wall step limit falls below the demo study's steps: at n = 8,
+# 1.7e-4 s against dt = 2e-4 s. Half the study's steps, shrinking as h^(3/2).
+TIME_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
+DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
+KERNEL = study.LEAFLET_KERNEL
+SUFFIX = (f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
+WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
+
+
+def run(n):
+    dt = TIME_STEPS[n]
+    text = study.scene(n, dt, start=START, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL)
+    summary, _, rows = study.run_scene(text, WORK, study.tag(n, dt))
+    row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0))
+    if summary["status"] != "completed":
+        row["error"] = summary.get("error", "no summary").strip()[:200]
+        return row
+    t = [float(r["time"]) for r in rows]
+    q = [float(r["Q_in"]) for r in rows]
+    dp = [float(r["P_out"]) - float(r["P_in"]) for r in rows]
+    tail = [i for i in range(1, len(t)) if t[i] >= END - TAIL - 1e-12]
+    tail_time = t[tail[-1]] - t[tail[0] - 1]
+    leak_rate = -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in tail) / tail_time
+    _, backward = flow_volumes(t, q)
+    leaflet = lambda quantity: max(float(rows[-1][k]) for k in rows[0] if k.startswith("leaflet-") and k.endswith(quantity))
+    row.update(backward=backward, leak_rate=leak_rate, per_diastole=leak_rate * DIASTOLE,
+               pressure_difference=sum(dp[i] for i in tail) / len(tail), peak_backflow=-min(q),
+               displacement=leaflet("_max_displacement"), leaflet_speed=leaflet("_max_velocity"))
+    return row
+
+
+def main():
+    grids = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
+    rows = [run(n) for n in grids]
+    kernel = KERNEL or "IB_6"
+    lines = ["# The closed 3D valve under the full diastolic load", "",
+             f"`bench/demo_3d_sealing.py{' --leaflet-kernel ' + KERNEL if KERNEL else ''}`: `prm/aortic_root_demo.prm` "
+             f"from t = {START} s (LV 5 mmHg, Windkessel 80 mmHg) to {END} s on n x n x 2n Q2 cells, "
+             f"leaflets refined with the grid and coupled at their nodes with {kernel}, 2 ranks, one run at a time. "
+             f"End backflow: the mean over the last {TAIL * 1000:.0f} ms; it is the leak through the closed valve only "
+             "once the leaflets have stopped (their largest node speed at the end, the last column); "
+             f"per diastole: that rate times {DIASTOLE} s (goal: under 1 ml per beat).", "",
+             f"| n | Q2 node spacing (cm) | dt (s) | wall time (s) | peak backflow (ml/s) | backflow in {(END - START) * 1000:.0f} ms (ml) | "
+             "aortic - LV pressure, last 5 ms (mmHg) | end backflow (ml/s) | at that rate per diastole (ml) | leaflet displacement (cm) | "
+             "leaflet speed at the end (cm/s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if r["status"] != "completed":
+            lines.append(f"| {r['n']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | failed: {r.get('error', '')} | | | | | | |")
+            continue
+        lines.append(f"| {r['n']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | {r['peak_backflow']:.1f} | "
+                     f"{r['backward']:.3f} | {r['pressure_difference']:.1f} | {r['leak_rate']:.2f} | {r['per_diastole']:.2f} | "
+                     f"{r['displacement']:.3f} | {r['leaflet_speed']:.0f} |")
+    lines.append("")
+    out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
+    out.write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
