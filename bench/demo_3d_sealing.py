@@ -10,7 +10,7 @@ For each grid: the backflow volume of the window, the backflow over its last 5 m
 through the closed valve once the leaflets have stopped moving: their speed is reported), and
 that rate times a 0.5 s diastole, against the goal of under 1 ml per beat. Writes doc/demo-3d-sealing.md.
 
-    bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68]
+    bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
@@ -28,9 +28,13 @@ END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0
 # stretch), and their thin-wall step limit falls below the demo study's steps: at n = 8,
 # 1.7e-4 s against dt = 2e-4 s. Half the study's steps, shrinking as h^(3/2).
 TIME_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
+# --dt DT: this step on every grid instead (to tell the step's share of what a run does).
+if "--dt" in sys.argv:
+    TIME_STEPS = {n: float(sys.argv[sys.argv.index("--dt") + 1]) for n in TIME_STEPS}
 DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
 KERNEL = study.LEAFLET_KERNEL
-SUFFIX = (f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
+SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
+          + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
 
 
