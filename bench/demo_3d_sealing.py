@@ -24,9 +24,10 @@ from study_tools import flow_volumes  # noqa: E402
 START, TAIL = 0.60, 0.005
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
 END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0.62
-# Under the full load the Driessen leaflets stiffen (c up to about 900 kPa where the fibres
-# stretch), and their thin-wall step limit falls below the demo study's steps: at n = 8,
-# 1.7e-4 s against dt = 2e-4 s. Half the study's steps, shrinking as h^(3/2).
+# Under the full load the Driessen leaflets stiffen, and their thin-wall step limit falls below
+# the demo study's steps (at n = 8, 1.7e-4 s against dt = 2e-4 s after 5 ms). Half the study's
+# steps, shrinking as h^(3/2). Once the fibres are fully stretched (c 1-3 MPa) these are still
+# 0.7-1.1 times the re-estimated limit and the runs warn (doc/results.md).
 TIME_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
 # --dt DT: this step on every grid instead (to tell the step's share of what a run does).
 if "--dt" in sys.argv:

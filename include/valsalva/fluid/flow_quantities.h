@@ -40,8 +40,8 @@ namespace valsalva::fluid
 
   /// Force exerted by the fluid on boundary @p id (dyn, or dyn/cm in 2D) from the surface
   /// traction: int (p n - mu (grad u + grad u^T) n) over the boundary faces, n the fluid's outward
-  /// normal. An independent check of NavierStokes::boundary_force (the volume form), which
-  /// converges faster; the two agree as the mesh is refined.
+  /// normal. An independent check of NavierStokes::boundary_force (the volume form, which
+  /// converges faster); the two agree as the mesh is refined.
   template <int dim>
   dealii::Tensor<1, dim> traction_force(const dealii::Mapping<dim>      &mapping,
                                         const dealii::DoFHandler<dim>   &dof_handler,
