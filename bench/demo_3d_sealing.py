@@ -8,7 +8,8 @@ study's, 2 ranks, one run at a time.
 
 For each grid: the backflow volume of the window, the backflow over its last 5 ms (the leak
 through the closed valve once the leaflets have stopped moving: their speed is reported), and
-that rate times a 0.5 s diastole, against the goal of under 1 ml per beat. Writes doc/demo-3d-sealing.md.
+that rate times a 0.5 s diastole, against the goal of under 1 ml per beat. Writes
+doc/demo-3d-sealing.md (with --end, --dt or --leaflet-kernel: doc/demo-3d-sealing-to0.68.md and the like).
 
     bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
                              (from the repository root, after scripts/run-demo built the model)
