@@ -8,19 +8,30 @@ study's, 2 ranks, one run at a time.
 
 For each grid: the backflow volume of the window, the backflow over its last 5 ms (the leak
 through the closed valve once the leaflets have stopped moving: their speed is reported), and
-that rate times a 0.5 s diastole, against the goal of under 1 ml per beat. Writes
+that rate times a 0.5 s diastole, against the goal of under 1 ml per beat. Where the backflow
+passes at the end: the flux through the plane z = 1 cm (across the leaflets) split into the
+lumen, the wall's band and the pocket outside it: what passes in the pocket bypasses the valve
+and crosses the wall below the leaflets. --open-pocket also
+runs each grid without the scene's Fluid/Excluded region (the pocket between wall and box
+then holds blood, open to the outlet): the model before 21 December 2026. Writes
 doc/demo-3d-sealing.md (with --end, --dt or --leaflet-kernel: doc/demo-3d-sealing-to0.68.md and the like).
 
     bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
+                             [--open-pocket]
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
+import glob
+import re
 import sys
 from pathlib import Path
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import demo_3d_accuracy as study  # noqa: E402
 from study_tools import flow_volumes  # noqa: E402
+import vtu  # noqa: E402
 
 START, TAIL = 0.60, 0.005
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
@@ -36,15 +47,68 @@ if "--dt" in sys.argv:
 DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
 KERNEL = study.LEAFLET_KERNEL
 SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
-          + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else ""))
+          + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
+SPLIT_PLANE = 1.0  # cm: across the leaflets (annulus at 0, commissures at about 1.6)
 
 
-def run(n):
+def without_excluded_region(text):
+    """The scene with the blood pocket between wall and box (no Fluid/Excluded region)."""
+    edited = re.sub(r"  subsection Excluded region\n.*?\n  end\n", "", text, count=1, flags=re.S)
+    assert edited != text, "the demo scene is expected to have a Fluid/Excluded region"
+    return edited
+
+
+def flux_split(folder, z0=SPLIT_PLANE):
+    """The last fluid field's flux (ml/s, +z) through the node plane nearest z0, split into the
+    lumen (inside the wall's inner radius, per 15 degrees of angle with its neighbours), the wall's band and the
+    pocket beyond its outer radius. Simpson's rule on the Q2 nodes of the uniform mesh."""
+    last = sorted(glob.glob(str(folder / "fluid_*.pvtu")))[-1]
+    fluid = vtu.read(last.replace(".pvtu", ".*.vtu"))
+    wall = vtu.read(sorted(glob.glob(str(folder / "wall_*.pvtu")))[0].replace(".pvtu", ".*.vtu"))
+    p, w = fluid["points"], fluid["velocity"][:, 2]
+    heights = np.unique(np.round(p[:, 2], 6))
+    z = heights[np.argmin(abs(heights - z0))]
+    on_plane = np.abs(p[:, 2] - z) < 1e-5
+    nodes = {}
+    for (x, y), value in zip(np.round(p[on_plane, :2], 6), w[on_plane]):
+        nodes[(x, y)] = value
+    xs, ys = np.unique([k[0] for k in nodes]), np.unique([k[1] for k in nodes])
+    speed = np.array([[nodes[(x, y)] for y in ys] for x in xs])
+
+    def simpson(n, h):
+        weights = np.zeros(n)
+        for i in range(0, n - 1, 2):
+            weights[i:i + 3] += np.array([1, 4, 1]) * h / 3
+        return weights
+
+    area = np.outer(simpson(len(xs), xs[1] - xs[0]), simpson(len(ys), ys[1] - ys[0]))
+    X, Y = np.meshgrid(xs, ys, indexing="ij")
+    bins = 24
+    angle_bin = lambda a: ((a + np.pi) / (2 * np.pi) * bins).astype(int) % bins
+    wp = wall["points"]
+    near = np.abs(wp[:, 2] - z) < 0.2
+    wall_radius, wall_bin = np.hypot(wp[near, 0], wp[near, 1]), angle_bin(np.arctan2(wp[near, 1], wp[near, 0]))
+    # Each bin with its neighbours, so that no bin is empty.
+    around = lambda b: np.isin(wall_bin, [(b - 1) % bins, b, (b + 1) % bins])
+    inner = np.array([wall_radius[around(b)].min() for b in range(bins)])
+    outer = np.array([wall_radius[around(b)].max() for b in range(bins)])
+    r, b = np.hypot(X, Y), angle_bin(np.arctan2(Y, X))
+    lumen, pocket = r < inner[b], r > outer[b]
+    flux = speed * area
+    return dict(plane=z, total=flux.sum(), lumen=flux[lumen].sum(), pocket=flux[pocket].sum(),
+                band=flux[~lumen & ~pocket].sum())
+
+
+def run(n, open_pocket=False):
     dt = TIME_STEPS[n]
     text = study.scene(n, dt, start=START, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL)
-    summary, _, rows = study.run_scene(text, WORK, study.tag(n, dt))
-    row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0))
+    if open_pocket:
+        text = without_excluded_region(text)
+    name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "")
+    summary, _, rows = study.run_scene(text, WORK, name)
+    row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0),
+               pocket="blood" if open_pocket else "excluded")
     if summary["status"] != "completed":
         row["error"] = summary.get("error", "no summary").strip()[:200]
         return row
@@ -58,13 +122,14 @@ def run(n):
     leaflet = lambda quantity: max(float(rows[-1][k]) for k in rows[0] if k.startswith("leaflet-") and k.endswith(quantity))
     row.update(backward=backward, leak_rate=leak_rate, per_diastole=leak_rate * DIASTOLE,
                pressure_difference=sum(dp[i] for i in tail) / len(tail), peak_backflow=-min(q),
-               displacement=leaflet("_max_displacement"), leaflet_speed=leaflet("_max_velocity"))
+               displacement=leaflet("_max_displacement"), leaflet_speed=leaflet("_max_velocity"),
+               split=flux_split(WORK / name))
     return row
 
 
 def main():
     grids = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
-    rows = [run(n) for n in grids]
+    rows = [run(n, open_pocket) for n in grids for open_pocket in ([False, True] if "--open-pocket" in sys.argv else [False])]
     kernel = KERNEL or "IB_6"
     lines = ["# The closed 3D valve under the full diastolic load", "",
              f"`bench/demo_3d_sealing.py{' --leaflet-kernel ' + KERNEL if KERNEL else ''}`: `prm/aortic_root_demo.prm` "
@@ -72,18 +137,24 @@ def main():
              f"leaflets refined with the grid and coupled at their nodes with {kernel}, 2 ranks, one run at a time. "
              f"End backflow: the mean over the last {TAIL * 1000:.0f} ms; it is the leak through the closed valve only "
              "once the leaflets have stopped (their largest node speed at the end, the last column); "
-             f"per diastole: that rate times {DIASTOLE} s (goal: under 1 ml per beat).", "",
-             f"| n | Q2 node spacing (cm) | dt (s) | wall time (s) | peak backflow (ml/s) | backflow in {(END - START) * 1000:.0f} ms (ml) | "
+             f"per diastole: that rate times {DIASTOLE} s (goal: under 1 ml per beat). The pocket between wall and box: "
+             "excluded (Fluid/Excluded region, the scene) or blood (--open-pocket). The last four columns: the end flux "
+             f"(ml/s, + toward the aorta) through the plane z = {SPLIT_PLANE} cm across the leaflets, in all, in the lumen, "
+             "in the wall's band and in the pocket.", "",
+             f"| n | pocket | Q2 node spacing (cm) | dt (s) | wall time (s) | peak backflow (ml/s) | backflow in {(END - START) * 1000:.0f} ms (ml) | "
              "aortic - LV pressure, last 5 ms (mmHg) | end backflow (ml/s) | at that rate per diastole (ml) | leaflet displacement (cm) | "
-             "leaflet speed at the end (cm/s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "leaflet speed at the end (cm/s) | plane flux | lumen | wall band | pocket |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r["status"] != "completed":
-            lines.append(f"| {r['n']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | failed: {r.get('error', '')} | | | | | | |")
+            lines.append(f"| {r['n']} | {r['pocket']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | failed: {r.get('error', '')} "
+                         "| | | | | | | | | | |")
             continue
-        lines.append(f"| {r['n']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | {r['peak_backflow']:.1f} | "
+        split = r["split"]
+        lines.append(f"| {r['n']} | {r['pocket']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | {r['peak_backflow']:.1f} | "
                      f"{r['backward']:.3f} | {r['pressure_difference']:.1f} | {r['leak_rate']:.2f} | {r['per_diastole']:.2f} | "
-                     f"{r['displacement']:.3f} | {r['leaflet_speed']:.0f} |")
+                     f"{r['displacement']:.3f} | {r['leaflet_speed']:.0f} | {split['total']:.1f} | {split['lumen']:.1f} | "
+                     f"{split['band']:.1f} | {split['pocket']:.1f} |")
     lines.append("")
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
     out.write_text("\n".join(lines))

@@ -21,9 +21,11 @@
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <limits>
 #include <optional>
+#include <set>
 #include <sstream>
 
 namespace valsalva::fluid
@@ -57,6 +59,7 @@ namespace valsalva::fluid
                       Patterns::Anything(),
                       "Body force density in dyn/cm^3, one expression per component (the first dim "
                       "are used), in x, y, z, t.");
+    ExcludedRegionParameters::declare_parameters(prm);
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Tolerance", "1e-8", Patterns::Double(0, 1), "GMRES tolerance relative to the right-hand side.");
     prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "GMRES iteration limit; more is a diverged solve.");
@@ -110,6 +113,7 @@ namespace valsalva::fluid
     grad_div         = prm.get_double("Grad-div stabilization");
     initial_velocity = prm.get("Initial velocity");
     body_force       = prm.get("Body force");
+    excluded_region.parse_parameters(prm);
     check_positive("Fluid/Density", density);
     // Units: the commonest slip is SI (kg/m^3) in a CGS program.
     AssertThrow(density <= 30, ExcInvalidEntry("Fluid/Density", Utilities::to_string(density),
@@ -431,6 +435,7 @@ namespace valsalva::fluid
     DoFTools::make_hanging_node_constraints(dof_handler_, hanging_node_constraints_);
     hanging_node_constraints_.make_consistent_in_parallel(owned, relevant_dofs_, communicator());
     hanging_node_constraints_.close();
+    find_excluded_dofs();
     make_constraints(time_);
 
     const MPI_Comm comm = communicator();
@@ -491,6 +496,85 @@ namespace valsalva::fluid
   }
 
   template <int dim>
+  void NavierStokes<dim>::set_excluded_region(std::function<bool(const Point<dim> &)> contains)
+  {
+    excluded_region_ = std::move(contains);
+  }
+
+  template <int dim>
+  bool NavierStokes<dim>::velocities_at_rest(const std::vector<types::global_dof_index> &cell_dofs) const
+  {
+    for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+      if (fe_.system_to_component_index(i).first < dim && !constraints_.is_constrained(cell_dofs[i]))
+        return false;
+    return true;
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::find_excluded_dofs()
+  {
+    excluded_dofs_ = IndexSet(dof_handler_.n_dofs());
+    if (!excluded_region_)
+      return;
+    // The velocities at support points in the region, and all of a cell's where most of them
+    // are: a cell left with a few free velocities would test its pressures weakly, and those
+    // nearly singular rows cost GMRES 3 times the iterations (a 2D channel whose edge cut the
+    // cells above a node row: 120 iterations against 37 with the edge on it). So the region's
+    // edge follows the surface to within half a cell.
+    std::map<types::global_dof_index, Point<dim>> support_points;
+    DoFTools::map_dofs_to_support_points(*mapping_, dof_handler_, support_points,
+                                         fe_.component_mask(FEValuesExtractors::Vector(0)));
+    std::set<types::global_dof_index>    in_region;
+    for (const auto &[dof, point] : support_points)
+      if (excluded_region_(point))
+        in_region.insert(dof);
+    std::vector<types::global_dof_index> at_rest(in_region.begin(), in_region.end());
+    std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+    const unsigned int                   n_velocities = dim * fe_.base_element(0).n_dofs_per_cell();
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (!cell->is_artificial())
+        {
+          cell->get_dof_indices(dofs);
+          unsigned int inside = 0;
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            inside += fe_.system_to_component_index(i).first < dim && in_region.count(dofs[i]);
+          if (2 * inside > n_velocities)
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              if (fe_.system_to_component_index(i).first < dim)
+                at_rest.push_back(dofs[i]);
+        }
+    std::sort(at_rest.begin(), at_rest.end());
+    at_rest.erase(std::unique(at_rest.begin(), at_rest.end()), at_rest.end());
+    excluded_dofs_.add_indices(at_rest.begin(), at_rest.end());
+    excluded_dofs_.compress();
+    // The velocity constraints, consistent over the ranks: a rank may not see every cell round
+    // a ghost DoF.
+    make_constraints(time_);
+    // A pressure DoF is tested only by the velocities of its cells; where all of those are at
+    // rest nothing determines it (a singular system), so it is held at zero too. Every cell
+    // round an owned DoF is owned or ghost, so each rank decides its own.
+    std::vector<types::global_dof_index> tested;
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (!cell->is_artificial())
+        {
+          cell->get_dof_indices(dofs);
+          if (!velocities_at_rest(dofs))
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              if (fe_.system_to_component_index(i).first == dim)
+                tested.push_back(dofs[i]);
+        }
+    std::sort(tested.begin(), tested.end());
+    tested.erase(std::unique(tested.begin(), tested.end()), tested.end());
+    IndexSet tested_set(dof_handler_.n_dofs());
+    tested_set.add_indices(tested.begin(), tested.end());
+    IndexSet untested(dof_handler_.n_dofs());
+    untested.add_range(n_u_, n_u_ + n_p_);
+    untested = untested & dof_handler_.locally_owned_dofs();
+    untested.subtract_set(tested_set);
+    excluded_dofs_.add_indices(untested);
+  }
+
+  template <int dim>
   void NavierStokes<dim>::make_constraints(const double time)
   {
     boundary_conditions_.set_time(time);
@@ -511,6 +595,9 @@ namespace valsalva::fluid
           functions[id] = &zero;
         VectorTools::compute_nonzero_tangential_flux_constraints(dof_handler_, 0, ids, functions, constraints_, *mapping_);
       }
+    for (const auto i : excluded_dofs_)
+      if (!constraints_.is_constrained(i))
+        constraints_.add_line(i);
     // A DoF on a rank interface may touch a Dirichlet face on one rank only: agree on it.
     constraints_.make_consistent_in_parallel(dof_handler_.locally_owned_dofs(), relevant_dofs_, communicator());
     constraints_.close();
@@ -549,6 +636,9 @@ namespace valsalva::fluid
 
     pressure_mass_    = 0;
     pressure_laplace_ = 0;
+    const auto held_at_zero = [&](const types::global_dof_index i) {
+      return constraints_.is_constrained(i) && !hanging_node_constraints_.is_constrained(i);
+    };
     const QGauss<dim> quadrature(parameters_.velocity_degree + 1);
     FEValues<dim>     fe_values(*mapping_, fe_, quadrature, update_values | update_gradients | update_JxW_values);
     const unsigned int n = fe_.n_dofs_per_cell();
@@ -587,6 +677,19 @@ namespace valsalva::fluid
                 pressure_dofs.push_back(dofs[i]);
                 local.push_back(i);
               }
+          if (!excluded_dofs_.is_empty() && velocities_at_rest(dofs))
+            {
+              // The Schur complement sees an excluded region's edge as a no-slip wall: its
+              // cells add nothing but the diagonals of the pressures held at zero there
+              // (over the region, M_p and L_p quadrupled the GMRES iterations of the 3D demo).
+              for (unsigned int k = 0; k < local.size(); ++k)
+                if (held_at_zero(pressure_dofs[k]))
+                  {
+                    pressure_mass_.add(pressure_dofs[k], pressure_dofs[k], mass(local[k], local[k]));
+                    pressure_laplace_.add(pressure_dofs[k], pressure_dofs[k], laplace(local[k], local[k]));
+                  }
+              continue;
+            }
           FullMatrix<double> pp_mass(local.size()), pp_laplace(local.size());
           for (unsigned int i = 0; i < local.size(); ++i)
             for (unsigned int j = 0; j < local.size(); ++j)

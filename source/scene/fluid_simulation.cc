@@ -110,7 +110,17 @@ namespace valsalva
       boundary_conditions_[id]; // throws if the id has no condition
     build_circulation();
     solver_ = std::make_unique<fluid::NavierStokes<dim>>(fluid_parameters_, boundary_conditions_, triangulation_);
+    if (fluid_parameters_.excluded_region.enabled())
+      exclude_region();
     solver_->setup_dofs();
+    if (fluid_parameters_.excluded_region.enabled())
+      {
+        const auto at_rest = solver_->excluded_dofs() & solver_->dof_handler().locally_owned_dofs();
+        log_ << "Excluded region (beyond part " << fluid_parameters_.excluded_region.part << "'s surface "
+             << format_boundary_ids(fluid_parameters_.excluded_region.surface_ids)
+             << "): " << Utilities::MPI::sum(at_rest.n_elements(), comm_) << " of " << solver_->dof_handler().n_dofs()
+             << " fluid DoFs held at rest." << std::endl;
+      }
     measurements_ = std::make_unique<FluidMeasurements<dim>>(diagnostics_parameters_, fluid_parameters_.density);
     if (scene_parameters_.has("coupling"))
       {
@@ -119,6 +129,25 @@ namespace valsalva
           load_balance_ = std::make_unique<CouplingLoadBalance<dim>>(triangulation_, *immersed_,
                                                                      immersed_->parameters().partition_by_coupling);
       }
+  }
+
+  template <int dim>
+  void FluidSimulation<dim>::exclude_region()
+  {
+    const auto &region = fluid_parameters_.excluded_region;
+    const auto &parts  = scene_.structure().parts;
+    const auto  part   = std::find_if(parts.begin(), parts.end(), [&](const auto &p) { return p.name == region.part; });
+    AssertThrow(part != parts.end(),
+                ExcInvalidEntry("Fluid/Excluded region/Part", region.part,
+                                "the name of one of the parts in Structure/Parts (a part used only for its surface needs no "
+                                "structure effect), or empty for no excluded region"));
+    // The reference configuration: the tethered wall this is meant for stays within a fraction
+    // of a spacing of it.
+    Triangulation<dim> mesh;
+    create_mesh(mesh, part->discretisation.mesh);
+    const auto exterior = std::make_shared<fluid::SurfaceExterior<dim>>(mesh, region.surface_ids,
+                                                                         "Fluid/Excluded region/Surface boundary ids");
+    solver_->set_excluded_region([exterior](const Point<dim> &x) { return exterior->contains(x); });
   }
 
   template <int dim>

@@ -18,6 +18,7 @@
 #include <valsalva/fluid/cell_geometry.h>
 #include <valsalva/fluid/cell_terms.h>
 #include <valsalva/fluid/component_block_adder.h>
+#include <valsalva/fluid/excluded_region.h>
 #include <valsalva/fluid/matrix_values.h>
 
 #include <deal.II/base/function_parser.h>
@@ -50,6 +51,7 @@ namespace valsalva::fluid
     double       grad_div        = 0.0;   ///< grad-div stabilisation gamma, poise
     std::string  initial_velocity;        ///< expression, cm/s
     std::string  body_force;              ///< expression, dyn/cm^3
+    ExcludedRegionParameters excluded_region;
 
     double       linear_tolerance       = 1e-8; ///< relative to the right-hand side
     unsigned int linear_max_iterations  = 1000;
@@ -104,6 +106,12 @@ namespace valsalva::fluid
 
     /// Distributes DoFs and allocates matrices and vectors; call after each mesh change.
     void setup_dofs();
+    /// Space that is not fluid (fluid/excluded_region.h): the velocity DoFs whose support points
+    /// @p contains holds are kept at zero, and so are the pressure DoFs that only such velocities
+    /// test. Call before setup_dofs(); it applies to every mesh from then on.
+    void set_excluded_region(std::function<bool(const dealii::Point<dim> &)> contains);
+    /// The locally relevant DoFs held at rest by the excluded region (empty without one).
+    const dealii::IndexSet &excluded_dofs() const { return excluded_dofs_; }
     /// The system matrix, new from its sparsity pattern (hanging-node constraints only).
     void reinit_system_matrix();
     /// u = the initial velocity expression at @p time, p = 0; history reset (next step is BDF1).
@@ -194,6 +202,11 @@ namespace valsalva::fluid
     };
 
     void make_constraints(const double time);
+    /// excluded_dofs_ on the current mesh.
+    void find_excluded_dofs();
+    /// Whether every velocity DoF among a cell's @p cell_dofs is constrained (it lies in an
+    /// excluded region: no cell of the fluid has all its velocities on walls or hanging).
+    bool velocities_at_rest(const std::vector<dealii::types::global_dof_index> &cell_dofs) const;
     /// The velocity block method the scene asks for at this solve (Velocity block solver).
     VelocityBlockMethod chosen_velocity_method() const;
     /// A new velocity-block preconditioner for the current matrix.
@@ -254,6 +267,8 @@ namespace valsalva::fluid
     dealii::AffineConstraints<double> hanging_node_constraints_;
     dealii::AffineConstraints<double> constraints_;
     bool                              pressure_defined_up_to_constant_ = false;
+    std::function<bool(const dealii::Point<dim> &)> excluded_region_;
+    dealii::IndexSet                                excluded_dofs_;
 
     BlockMatrix system_matrix_;
     /// The velocity block's values with the constant terms only (time steps add the convection).

@@ -72,6 +72,8 @@ namespace valsalva
     /// Throws if the checkpoint was written for a scene this one cannot continue.
     void         check_compatible(const io::StateArchive &archive, const std::string &folder) const;
 
+    /// Fluid/Excluded region: the solver holds the fluid beyond the named part's surface at rest.
+    void        exclude_region();
     void        refine_initial_regions();
     /// Refines the fluid mesh in the band around the parts (coupling), level by level.
     void        refine_initial_band();

@@ -1,0 +1,129 @@
+// Fluid/Excluded region: the fluid beyond a part's surface is held at rest.
+// 1. Geometry (fluid::SurfaceExterior), exact by construction: on a cylindrical shell (inner
+//    radius 1, outer 2, length 4, open ends) with its outer surface as the surface, points
+//    radially outside it are in the region, points in the wall, in the lumen and past the open
+//    ends (beyond the rim, where a vessel's outlet opens into the box) are not.
+// 2. Flow (../shared/reference/benchmarks.md, Poiseuille): a 2x2 box, pressure 12 at x = 0 and
+//    0 at x = 2, no-slip at y = 0 and y = 2, viscosity 1, with the region y >= 1 excluded
+//    (beyond the top of a part [0,2]x[0,1] used only for its surface). The fluid then flows in
+//    the channel 0 < y < 1 alone: u = 3 y (1 - y), Q = 0.5, and u = 0 above. Quadratic in a
+//    Q2 velocity, so the discrete solution is exact to the solver tolerance (1e-8); without
+//    the region the whole box would carry Q = 4. The pressure DoFs that only resting
+//    velocities test are held at zero, or the system would be singular: the solve converging
+//    shows they are. On 1 and 2 ranks.
+// 3. Conditioning (a property): the part's top moved to y = 1.03, 0.03 above the node row
+//    y = 1 and below the next (1.0625). The cells above y = 1 then have two thirds of their
+//    velocity nodes in the region, and the whole cell is held (the rule that keeps GMRES from
+//    the weakly tested pressures of nearly resting cells: before it, 120 iterations against
+//    37). So the channel is again 0 < y < 1 (the region's edge within half a cell of the
+//    surface, as documented: Q = 0.5 exactly), and GMRES needs at most 1.2 times the iterations
+//    of the edge on the node row.
+#include "../tests.h"
+
+#include <valsalva/fluid/excluded_region.h>
+
+#include <deal.II/grid/grid_generator.h>
+
+using namespace valsalva::testing;
+using dealii::Point;
+
+namespace
+{
+  void check_cylinder_exterior()
+  {
+    dealii::Triangulation<3> shell;
+    dealii::GridGenerator::cylinder_shell(shell, 4, 1, 2, 24, 8);
+    for (const auto &cell : shell.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const auto   c = face->center();
+            const double r = std::hypot(c[0], c[1]);
+            face->set_boundary_id(r > 1.5 && c[2] > 1e-6 && c[2] < 4 - 1e-6 ? 4 : 0);
+          }
+    const valsalva::fluid::SurfaceExterior<3> exterior(shell, {4}, "test");
+    const std::vector<std::pair<std::string, std::pair<Point<3>, bool>>> cases = {
+      {"outside the wall, r = 2.5", {Point<3>(2.5, 0, 2), true}},
+      {"outside the wall, r = 3.5, another angle", {Point<3>(-2.4, 2.4, 1), true}},
+      {"in the wall, r = 1.8", {Point<3>(0, 1.8, 3), false}},
+      {"in the lumen, r = 0.5", {Point<3>(0.5, 0, 2), false}},
+      {"on the axis", {Point<3>(0, 0, 0.1), false}},
+      {"past the open end, r = 2.5, 1 above the rim", {Point<3>(2.5, 0, 5), false}},
+      {"past the open end, in line with the lumen", {Point<3>(0.5, 0, 4.5), false}}};
+    for (const auto &[what, point_and_expected] : cases)
+      out() << what << ": " << (exterior.contains(point_and_expected.first) == point_and_expected.second ? "as expected" : "WRONG")
+            << std::endl;
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  check_cylinder_exterior();
+  const std::string scene = R"(
+subsection Scene
+  set Effects          = fluid
+  set Output directory = excluded_output
+end
+subsection Time stepping
+  set Mode = steady
+end
+subsection Fluid
+  set Viscosity = 1
+  subsection Mesh
+    set Generator           = subdivided_hyper_rectangle
+    set Generator arguments = 2, 2 : 0, 0 : 2, 2 : true
+    set Global refinements  = 3
+  end
+  subsection Excluded region
+    set Part                 = channel
+    set Surface boundary ids = 3
+  end
+  subsection Boundary conditions
+    set Boundary ids = 0, 1, 2, 3
+    subsection Boundary 0
+      set Type     = traction
+      set Pressure = 12
+    end
+    subsection Boundary 1
+      set Type = traction
+    end
+    subsection Boundary 2
+      set Type = no-slip
+    end
+    subsection Boundary 3
+      set Type = no-slip
+    end
+  end
+end
+subsection Structure
+  set Parts = channel
+  subsection Part channel
+    set Element = Q1
+    subsection Mesh
+      # Boundary id 3: its top, y = 1.
+      set Generator           = subdivided_hyper_rectangle
+      set Generator arguments = 4, 2 : 0, 0 : 2, 1 : true
+    end
+  end
+end
+subsection Diagnostics
+  set Flux boundary ids = 0, 1
+  set Exact solution    = (y < 1 ? 3*y*(1-y) : 0); 0; 12 - 6*x
+end
+)";
+  run_scene_reporting_status(scene, "excluded.prm");
+  auto csv = read_csv_columns("excluded_output/timeseries.csv");
+  check_range("inflow through boundary 0 (-Q)", csv["flux_0"].back(), -0.5 - 1e-8, -0.5 + 1e-8);
+  check_range("outflow through boundary 1 (Q)", csv["flux_1"].back(), 0.5 - 1e-8, 0.5 + 1e-8);
+  check_range("velocity L2 error", summary_value("excluded_output/summary.json", "velocity_l2_error"), 0, 1e-8);
+
+  const std::string off_row = replace(replace(scene, "0, 0 : 2, 1 : true", "0, 0 : 2, 1.03 : true"), "excluded_output",
+                                      "off_row_output");
+  run_scene_reporting_status(off_row, "off_row.prm");
+  auto off = read_csv_columns("off_row_output/timeseries.csv");
+  check_range("surface off the node row: outflow (Q)", off["flux_1"].back(), 0.5 - 1e-8, 0.5 + 1e-8);
+  check_range("surface off the node row: GMRES iterations / on the row", off["linear_iterations"].back() /
+                                                                            csv["linear_iterations"].back(),
+              0, 1.2);
+}
