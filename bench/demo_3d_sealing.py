@@ -106,6 +106,7 @@ def run(n, open_pocket=False):
     if open_pocket:
         text = without_excluded_region(text)
     name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "")
+    text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
     summary, _, rows = study.run_scene(text, WORK, name)
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0),
                pocket="blood" if open_pocket else "excluded")
