@@ -68,16 +68,21 @@ namespace valsalva::fluid
   SurfaceExterior<dim>::SurfaceExterior(const Triangulation<dim> &mesh, const std::set<types::boundary_id> &ids,
                                         const std::string &entry)
   {
+    std::set<types::boundary_id> mesh_ids;
     for (const auto &cell : mesh.active_cell_iterators())
       for (const auto &face : cell->face_iterators())
-        if (face->at_boundary() && ids.count(face->boundary_id()))
+        if (face->at_boundary())
           {
+            mesh_ids.insert(face->boundary_id());
+            if (!ids.count(face->boundary_id()))
+              continue;
             centres_.push_back(face->center());
             normals_.push_back(outward_normal<dim>(face, cell->center()));
             diameters_.push_back(face->diameter());
           }
     AssertThrow(!centres_.empty(),
-                ExcInvalidEntry(entry, format_boundary_ids(ids), "boundary ids that faces of the part's mesh carry"));
+                ExcInvalidEntry(entry, format_boundary_ids(ids),
+                                "boundary ids that faces of the part's mesh carry (it has " + format_boundary_ids(mesh_ids) + ")"));
     tree_ = std::make_unique<Tree>(centres_);
   }
 

@@ -39,6 +39,18 @@ int main(int argc, char **argv)
   expect_failure("unknown generator", replace(good_scene, "hyper_rectangle", "hyper_rectangel"), {"Generator", "hyper_rectangel"});
   expect_failure("effect not available", replace(good_scene, "set Output directory", "set Effects = fluid, structure\n  set Output directory"),
                  {"Effects", "structure"});
+  // Fluid/Excluded region: the part and its surface must exist.
+  const auto excluded = [&](const std::string &part, const std::string &ids) {
+    return good_scene + "subsection Fluid\n  subsection Excluded region\n    set Part = " + part +
+           "\n    set Surface boundary ids = " + ids + "\n  end\nend\n"
+           "subsection Structure\n  set Parts = tissue\n  subsection Part tissue\n    set Element = Q1\n"
+           "    subsection Mesh\n      set Generator           = hyper_rectangle\n"
+           "      set Generator arguments = 0, 0.5 : 1, 1 : true\n    end\n  end\nend\n";
+  };
+  expect_failure("excluded region beyond an unknown part", excluded("tisue", "2"), {"Excluded region/Part", "tisue", "Structure/Parts"});
+  expect_failure("excluded region beyond a surface the part lacks", excluded("tissue", "7"),
+                 {"Excluded region/Surface boundary ids", "7", "0, 1, 2, 3"});
+  expect_failure("excluded region without its surface", excluded("tissue", ""), {"Excluded region/Surface boundary ids"});
   // Circulation: boundary 1 of the good scene becomes an outlet with a Windkessel.
   const std::string circulation_boundary = replace(good_scene, "set Type = do-nothing", "set Type = circulation");
   const std::string circulation_scene =
