@@ -17,6 +17,11 @@ namespace valsalva::fluid
     prm.declare_entry("Surface boundary ids", "", Patterns::Anything(),
                       "The part's boundary ids of that surface (the wall's outer surface: 4); the region is "
                       "the side its outward normals point to, up to its rims.");
+    prm.declare_entry("Depth tolerance", "0", Patterns::Double(0),
+                      "cm. A fluid cell with more than a third of its velocity nodes in the region is held at "
+                      "rest whole if none of its nodes lies deeper than this inside the surface (a part's "
+                      "thickness is a safe choice: those nodes lie in the part); its few free nodes would test "
+                      "the pressure weakly and slow the linear solver 3-4 times. 0: node by node.");
     prm.leave_subsection();
   }
 
@@ -26,6 +31,7 @@ namespace valsalva::fluid
     part = prm.get("Part");
     const auto ids = parse_boundary_ids("Fluid/Excluded region/Surface boundary ids", prm.get("Surface boundary ids"));
     surface_ids = {ids.begin(), ids.end()};
+    depth_tolerance = prm.get_double("Depth tolerance");
     prm.leave_subsection();
     AssertThrow(part.empty() || !surface_ids.empty(),
                 ExcInvalidEntry("Fluid/Excluded region/Surface boundary ids", "",
@@ -90,14 +96,27 @@ namespace valsalva::fluid
   SurfaceExterior<dim>::~SurfaceExterior() = default;
 
   template <int dim>
-  bool SurfaceExterior<dim>::contains(const Point<dim> &x) const
+  std::size_t SurfaceExterior<dim>::nearest_face(const Point<dim> &x) const
   {
     std::vector<std::size_t> nearest;
     tree_->rtree.query(boost::geometry::index::nearest(x, 1), std::back_inserter(nearest));
-    const std::size_t    f      = nearest[0];
+    return nearest[0];
+  }
+
+  template <int dim>
+  bool SurfaceExterior<dim>::contains(const Point<dim> &x) const
+  {
+    const std::size_t    f      = nearest_face(x);
     const Tensor<1, dim> offset = x - centres_[f];
     const double         normal = offset * normals_[f];
     return normal >= 0 && (offset - normal * normals_[f]).norm() <= diameters_[f];
+  }
+
+  template <int dim>
+  double SurfaceExterior<dim>::depth_inside(const Point<dim> &x) const
+  {
+    const std::size_t f = nearest_face(x);
+    return std::max(0.0, -((x - centres_[f]) * normals_[f]));
   }
 
   template class SurfaceExterior<2>;

@@ -496,9 +496,11 @@ namespace valsalva::fluid
   }
 
   template <int dim>
-  void NavierStokes<dim>::set_excluded_region(std::function<bool(const Point<dim> &)> contains)
+  void NavierStokes<dim>::set_excluded_region(std::shared_ptr<const SurfaceExterior<dim>> surface,
+                                              const double                                depth_tolerance)
   {
-    excluded_region_ = std::move(contains);
+    excluded_surface_         = std::move(surface);
+    excluded_depth_tolerance_ = depth_tolerance;
   }
 
   template <int dim>
@@ -514,20 +516,24 @@ namespace valsalva::fluid
   void NavierStokes<dim>::find_excluded_dofs()
   {
     excluded_dofs_ = IndexSet(dof_handler_.n_dofs());
-    if (!excluded_region_)
+    if (!excluded_surface_)
       return;
-    // The velocities at support points in the region, and all of a cell's where most of them
-    // are: a cell left with a few free velocities would test its pressures weakly, and those
-    // nearly singular rows cost GMRES 3 times the iterations (a 2D channel whose edge cut the
-    // cells above a node row: 120 iterations against 37 with the edge on it). So the region's
-    // edge follows the surface to within half a cell.
+    // The velocities at support points in the region, and all of a cell's where more than a
+    // third of them are, unless that would take in points deeper inside the surface than the
+    // tolerance. A cell left with a few free velocities tests its pressures weakly, and those
+    // nearly singular rows cost GMRES up to 3-4 times the iterations (a 2D channel whose edge
+    // cut the cells above a node row: 120 against 37 with the edge on it; the 3D demo's
+    // diastole: 31-57 against 12-13 without the region node by node, 10-14 whole cells, doc/fluid.md).
     std::map<types::global_dof_index, Point<dim>> support_points;
     DoFTools::map_dofs_to_support_points(*mapping_, dof_handler_, support_points,
                                          fe_.component_mask(FEValuesExtractors::Vector(0)));
-    std::set<types::global_dof_index>    in_region;
+    std::set<types::global_dof_index> in_region;
+    std::map<types::global_dof_index, double> depth;
     for (const auto &[dof, point] : support_points)
-      if (excluded_region_(point))
+      if (excluded_surface_->contains(point))
         in_region.insert(dof);
+      else
+        depth[dof] = excluded_surface_->depth_inside(point);
     std::vector<types::global_dof_index> at_rest(in_region.begin(), in_region.end());
     std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
     const unsigned int                   n_velocities = dim * fe_.base_element(0).n_dofs_per_cell();
@@ -536,9 +542,16 @@ namespace valsalva::fluid
         {
           cell->get_dof_indices(dofs);
           unsigned int inside = 0;
+          bool         shallow = true;
           for (unsigned int i = 0; i < dofs.size(); ++i)
-            inside += fe_.system_to_component_index(i).first < dim && in_region.count(dofs[i]);
-          if (2 * inside > n_velocities)
+            if (fe_.system_to_component_index(i).first < dim)
+              {
+                if (in_region.count(dofs[i]))
+                  ++inside;
+                else
+                  shallow = shallow && depth[dofs[i]] <= excluded_depth_tolerance_;
+              }
+          if (3 * inside > n_velocities && shallow)
             for (unsigned int i = 0; i < dofs.size(); ++i)
               if (fe_.system_to_component_index(i).first < dim)
                 at_rest.push_back(dofs[i]);

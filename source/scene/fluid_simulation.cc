@@ -5,6 +5,7 @@
 #include <valsalva/io/output_files.h>
 #include <valsalva/scene/fluid_simulation.h>
 
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
@@ -113,14 +114,8 @@ namespace valsalva
     if (fluid_parameters_.excluded_region.enabled())
       exclude_region();
     solver_->setup_dofs();
-    if (fluid_parameters_.excluded_region.enabled())
-      {
-        const auto at_rest = solver_->excluded_dofs() & solver_->dof_handler().locally_owned_dofs();
-        log_ << "Excluded region (beyond part " << fluid_parameters_.excluded_region.part << "'s surface "
-             << format_boundary_ids(fluid_parameters_.excluded_region.surface_ids)
-             << "): " << Utilities::MPI::sum(at_rest.n_elements(), comm_) << " of " << solver_->dof_handler().n_dofs()
-             << " fluid DoFs held at rest." << std::endl;
-      }
+    if (excluded_surface_)
+      log_excluded_region();
     measurements_ = std::make_unique<FluidMeasurements<dim>>(diagnostics_parameters_, fluid_parameters_.density);
     if (scene_parameters_.has("coupling"))
       {
@@ -145,9 +140,28 @@ namespace valsalva
     // of a spacing of it.
     Triangulation<dim> mesh;
     create_mesh(mesh, part->discretisation.mesh);
-    const auto exterior = std::make_shared<fluid::SurfaceExterior<dim>>(mesh, region.surface_ids,
-                                                                         "Fluid/Excluded region/Surface boundary ids");
-    solver_->set_excluded_region([exterior](const Point<dim> &x) { return exterior->contains(x); });
+    excluded_surface_ = std::make_shared<fluid::SurfaceExterior<dim>>(mesh, region.surface_ids,
+                                                                       "Fluid/Excluded region/Surface boundary ids");
+    solver_->set_excluded_region(excluded_surface_, region.depth_tolerance);
+  }
+
+  template <int dim>
+  void FluidSimulation<dim>::log_excluded_region() const
+  {
+    const auto &dofs    = solver_->dof_handler();
+    const auto  at_rest = solver_->excluded_dofs() & dofs.locally_owned_dofs();
+    std::map<types::global_dof_index, Point<dim>> support_points;
+    DoFTools::map_dofs_to_support_points(solver_->mapping(), dofs, support_points,
+                                         solver_->fe().component_mask(FEValuesExtractors::Vector(0)));
+    double depth = 0;
+    for (const auto &[dof, point] : support_points)
+      if (at_rest.is_element(dof))
+        depth = std::max(depth, excluded_surface_->depth_inside(point));
+    const auto &region = fluid_parameters_.excluded_region;
+    log_ << "Excluded region (beyond part " << region.part << "'s surface " << format_boundary_ids(region.surface_ids)
+         << "): " << Utilities::MPI::sum(at_rest.n_elements(), comm_) << " of " << dofs.n_dofs()
+         << " fluid DoFs held at rest, up to " << Utilities::MPI::max(depth, comm_)
+         << " cm inside the surface (Depth tolerance " << region.depth_tolerance << ")." << std::endl;
   }
 
   template <int dim>

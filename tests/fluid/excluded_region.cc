@@ -13,10 +13,9 @@
 //    shows they are. On 1 and 2 ranks.
 // 3. Conditioning (a property): the part's top moved to y = 1.03, 0.03 above the node row
 //    y = 1 and below the next (1.0625). The cells above y = 1 then have two thirds of their
-//    velocity nodes in the region, and the whole cell is held (the rule that keeps GMRES from
-//    the weakly tested pressures of nearly resting cells: before it, 120 iterations against
-//    37). So the channel is again 0 < y < 1 (the region's edge within half a cell of the
-//    surface, as documented: Q = 0.5 exactly), and GMRES needs at most 1.2 times the iterations
+//    velocity nodes in the region and the rest 0.03 inside the surface, within the Depth
+//    tolerance of 0.05, so the whole cell is held (the rule that keeps GMRES from the weakly
+//    tested pressures of nearly resting cells: without it, 120 iterations against 37). So the channel is again 0 < y < 1 (Q = 0.5 exactly), and GMRES needs at most 1.2 times the iterations
 //    of the edge on the node row.
 #include "../tests.h"
 
@@ -78,6 +77,7 @@ subsection Fluid
   subsection Excluded region
     set Part                 = channel
     set Surface boundary ids = 3
+    set Depth tolerance      = 0.05
   end
   subsection Boundary conditions
     set Boundary ids = 0, 1, 2, 3

@@ -27,6 +27,7 @@ namespace valsalva::fluid
   {
     std::string                             part; ///< empty: no region
     std::set<dealii::types::boundary_id>    surface_ids;
+    double                                  depth_tolerance = 0; ///< cm inside the surface a held cell may reach
 
     static void declare_parameters(dealii::ParameterHandler &prm); ///< inside "Fluid"
     void        parse_parameters(dealii::ParameterHandler &prm);    ///< inside "Fluid"
@@ -49,9 +50,14 @@ namespace valsalva::fluid
                     const std::string &entry);
     ~SurfaceExterior();
     bool contains(const dealii::Point<dim> &x) const;
+    /// How far @p x lies on the inner side of the surface, along the nearest face's normal
+    /// (0 on the outer side): what the region's cell rule takes in beyond the surface.
+    double depth_inside(const dealii::Point<dim> &x) const;
     unsigned int n_faces() const { return centres_.size(); }
 
   private:
+    std::size_t nearest_face(const dealii::Point<dim> &x) const;
+
     std::vector<dealii::Point<dim>>     centres_;
     std::vector<dealii::Tensor<1, dim>> normals_;   ///< unit, out of the mesh
     std::vector<double>                 diameters_; ///< of each face

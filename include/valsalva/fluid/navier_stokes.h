@@ -107,9 +107,11 @@ namespace valsalva::fluid
     /// Distributes DoFs and allocates matrices and vectors; call after each mesh change.
     void setup_dofs();
     /// Space that is not fluid (fluid/excluded_region.h): the velocity DoFs whose support points
-    /// @p contains holds are kept at zero, and so are the pressure DoFs that only such velocities
-    /// test. Call before setup_dofs(); it applies to every mesh from then on.
-    void set_excluded_region(std::function<bool(const dealii::Point<dim> &)> contains);
+    /// lie beyond @p surface are kept at zero, and all of a cell's if more than a third of them
+    /// do and none lies more than @p depth_tolerance inside the surface; so are the pressure
+    /// DoFs that only resting velocities test. Call before setup_dofs(); it applies to every
+    /// mesh from then on.
+    void set_excluded_region(std::shared_ptr<const SurfaceExterior<dim>> surface, const double depth_tolerance);
     /// The locally relevant DoFs held at rest by the excluded region (empty without one).
     const dealii::IndexSet &excluded_dofs() const { return excluded_dofs_; }
     /// The system matrix, new from its sparsity pattern (hanging-node constraints only).
@@ -267,7 +269,8 @@ namespace valsalva::fluid
     dealii::AffineConstraints<double> hanging_node_constraints_;
     dealii::AffineConstraints<double> constraints_;
     bool                              pressure_defined_up_to_constant_ = false;
-    std::function<bool(const dealii::Point<dim> &)> excluded_region_;
+    std::shared_ptr<const SurfaceExterior<dim>>     excluded_surface_;
+    double                                          excluded_depth_tolerance_ = 0;
     dealii::IndexSet                                excluded_dofs_;
 
     BlockMatrix system_matrix_;

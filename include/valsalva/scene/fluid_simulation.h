@@ -74,6 +74,8 @@ namespace valsalva
 
     /// Fluid/Excluded region: the solver holds the fluid beyond the named part's surface at rest.
     void        exclude_region();
+    /// How many DoFs the region holds, and how far inside its surface.
+    void        log_excluded_region() const;
     void        refine_initial_regions();
     /// Refines the fluid mesh in the band around the parts (coupling), level by level.
     void        refine_initial_band();
@@ -98,6 +100,7 @@ namespace valsalva
     DiagnosticsParameters<dim>                   diagnostics_parameters_;
     dealii::parallel::distributed::Triangulation<dim> triangulation_;
     std::unique_ptr<fluid::NavierStokes<dim>>    solver_;
+    std::shared_ptr<fluid::SurfaceExterior<dim>> excluded_surface_; ///< Fluid/Excluded region's, if any
     std::unique_ptr<FluidMeasurements<dim>>      measurements_;
     std::unique_ptr<circulation::Circulation>    circulation_; ///< only with the circulation effect
     std::unique_ptr<ImmersedStructures<dim>>     immersed_;    ///< only with the coupling effect
