@@ -5,7 +5,9 @@ Runs prm/benchmarks/cylinder_2d2.prm (Schaefer-Turek 2D-2, Re 100) with Q2/Q1 fo
 rest at 1, 2 and 3 global refinements and dt = 0.01, 0.005, 0.0025, 0.00125, twice: with the
 shipped setting (Velocity block solver = automatic: ILU(0) on the velocity block while the
 diffusion number (mu + gamma) dt / (rho alpha0 h^2) is at most 0.5, AMG with ILU smoothing above) and with AMG
-forced, both with the Cahouet-Chabard Schur complement. A last row adds hanging nodes: 2
+forced, both with the Cahouet-Chabard Schur complement (Pressure Laplacian = automatic: the
+assembled one here), and a third time with the shipped velocity block and Pressure Laplacian =
+algebraic (B D^{-1} B^T). A last row adds hanging nodes: 2
 refinements with the wake box x 0.26-1.2 refined once more. Reports the average iterations and
 the fluid-solve seconds per step, the largest cell CFL number and the diffusion number of each run.
 
@@ -40,8 +42,9 @@ end
 """
 
 
-def run(refinements, dt, solver, wake_box=False):
-    name = f"r{refinements}{'_box' if wake_box else ''}_dt{dt}_{solver}"
+def run(refinements, dt, solver, wake_box=False, laplacian="automatic"):
+    name = (f"r{refinements}{'_box' if wake_box else ''}_dt{dt}_{solver}"
+            + ("" if laplacian == "automatic" else f"_{laplacian}"))
     text = (ROOT / "prm/benchmarks/cylinder_2d2.prm").read_text()
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
     text = re.sub(r"set Global refinements *=.*", f"set Global refinements = {refinements}", text)
@@ -50,7 +53,8 @@ def run(refinements, dt, solver, wake_box=False):
     text = re.sub(r"set Field output interval *=.*", "set Field output interval = 0", text)
     text = re.sub(r"set Velocity degree *=.*", "set Velocity degree = 2", text)
     text = text.replace("subsection Fluid\n", "subsection Fluid\n  subsection Linear solver\n"
-                        f"    set Velocity block solver = {solver}\n  end\n", 1)
+                        f"    set Velocity block solver = {solver}\n"
+                        f"    set Pressure Laplacian = {laplacian}\n  end\n", 1)
     if wake_box:
         text += WAKE_BOX
     scene = WORK / f"{name}.prm"
@@ -67,18 +71,18 @@ def run(refinements, dt, solver, wake_box=False):
             summary.get("diffusion_number", float("nan")), methods)
 
 
-def table(solver, dts):
+def table(solver, dts, laplacian="automatic"):
     lines = ["| refinements | DoFs | " + " | ".join(f"dt = {dt}" for dt in dts) + " |",
              "|---|---|" + "---|" * len(dts)]
     for r, wake_box in ((1, False), (2, False), (3, False), (2, True)):
         cells = []
         dofs = 0
         for dt in dts:
-            dofs, iterations, cfl, fallbacks, seconds, diffusion, methods = run(r, dt, solver, wake_box)
+            dofs, iterations, cfl, fallbacks, seconds, diffusion, methods = run(r, dt, solver, wake_box, laplacian)
             text = "diverged" if iterations is None else f"{iterations:.1f}, {seconds:.3f} s"
             cells.append(f"{text} (CFL {cfl:.2f}, d {diffusion:.3g}, {methods}"
                          + (f", {fallbacks} fallbacks)" if fallbacks else ")"))
-            print(solver, r, wake_box, dt, dofs, iterations, cfl, diffusion, methods, fallbacks, seconds, flush=True)
+            print(solver, laplacian, r, wake_box, dt, dofs, iterations, cfl, diffusion, methods, fallbacks, seconds, flush=True)
         label = f"{r}, wake box at {r + 1}" if wake_box else f"{r}"
         lines.append(f"| {label} | {dofs} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
@@ -89,6 +93,7 @@ def main():
     dts = [0.01, 0.005, 0.0025, 0.00125]
     automatic = table("automatic", dts)
     amg = table("amg", dts)
+    algebraic = table("automatic", dts, "algebraic")
     (ROOT / "doc" / "preconditioner-iterations.md").write_text(
         "# Block preconditioner: GMRES iterations per time step\n\n"
         f"Produced by `bench/preconditioner_iterations.py`: Schaefer-Turek 2D-2 (Re 100), Q2/Q1, "
@@ -100,7 +105,10 @@ def main():
         "not counted. \"diverged\": GMRES failed with every method; the CFL number is then the "
         "largest reached before the failure.\n\n"
         "## Velocity block solver = automatic (the shipped setting)\n\n" + automatic + "\n\n"
-        "## Velocity block solver = amg\n\n" + amg + "\n")
+        "## Velocity block solver = amg\n\n" + amg + "\n\n"
+        "## Velocity block solver = automatic, Pressure Laplacian = algebraic\n\n"
+        "L_p = B D^{-1} B^T (D the lumped velocity mass) instead of the assembled pressure Laplacian "
+        "(the shipped choice without an excluded region).\n\n" + algebraic + "\n")
     print(f"wrote {ROOT / 'doc' / 'preconditioner-iterations.md'}")
 
 

@@ -96,27 +96,14 @@ namespace valsalva::fluid
   SurfaceExterior<dim>::~SurfaceExterior() = default;
 
   template <int dim>
-  std::size_t SurfaceExterior<dim>::nearest_face(const Point<dim> &x) const
+  typename SurfaceExterior<dim>::Location SurfaceExterior<dim>::locate(const Point<dim> &x) const
   {
     std::vector<std::size_t> nearest;
     tree_->rtree.query(boost::geometry::index::nearest(x, 1), std::back_inserter(nearest));
-    return nearest[0];
-  }
-
-  template <int dim>
-  bool SurfaceExterior<dim>::contains(const Point<dim> &x) const
-  {
-    const std::size_t    f      = nearest_face(x);
+    const std::size_t    f      = nearest[0];
     const Tensor<1, dim> offset = x - centres_[f];
     const double         normal = offset * normals_[f];
-    return normal >= 0 && (offset - normal * normals_[f]).norm() <= diameters_[f];
-  }
-
-  template <int dim>
-  double SurfaceExterior<dim>::depth_inside(const Point<dim> &x) const
-  {
-    const std::size_t f = nearest_face(x);
-    return std::max(0.0, -((x - centres_[f]) * normals_[f]));
+    return {normal >= 0 && (offset - normal * normals_[f]).norm() <= diameters_[f], std::max(0.0, -normal)};
   }
 
   template class SurfaceExterior<2>;

@@ -79,6 +79,16 @@ namespace valsalva::fluid
                       "Velocity block solver = automatic: the largest diffusion number (mu + gamma) dt / "
                       "(rho alpha0 h^2) at which a time step's velocity block is preconditioned by ILU(0) rather "
                       "than AMG (doc/fluid.md, Preconditioner).");
+    prm.declare_entry("Pressure Laplacian",
+                      "automatic",
+                      Patterns::Selection("automatic|assembled|algebraic"),
+                      "The pressure Laplacian L_p of the Schur complement approximation mu M_p^{-1} + "
+                      "rho alpha0/dt L_p^{-1}: assembled (the finite-element Laplacian of the pressure space, "
+                      "zero pressure on traction boundaries), algebraic (B D^{-1} B^T from the divergence "
+                      "and the lumped velocity mass D: it sees every velocity held by a constraint, so an "
+                      "excluded region's ragged edge enters as the no-slip wall it is; a wider stencil, dearer to "
+                      "set up), or automatic (algebraic with an Excluded region, assembled otherwise; "
+                      "doc/fluid.md, Preconditioner).");
     prm.declare_entry("Preconditioner refresh interval",
                       "100",
                       Patterns::Integer(1),
@@ -127,6 +137,7 @@ namespace valsalva::fluid
     rebuild_cost_iterations = prm.get_integer("Preconditioner rebuild cost");
     velocity_solver        = prm.get("Velocity block solver");
     ilu_diffusion_number   = prm.get_double("ILU diffusion number limit");
+    pressure_laplacian     = prm.get("Pressure Laplacian");
     prm.leave_subsection();
     prm.enter_subsection("Nonlinear solver");
     newton                   = prm.get("Method") == "newton";
@@ -515,7 +526,8 @@ namespace valsalva::fluid
   template <int dim>
   void NavierStokes<dim>::find_excluded_dofs()
   {
-    excluded_dofs_ = IndexSet(dof_handler_.n_dofs());
+    excluded_dofs_  = IndexSet(dof_handler_.n_dofs());
+    excluded_depth_ = 0;
     if (!excluded_surface_)
       return;
     // The velocities at support points in the region, and all of a cell's where more than a
@@ -530,10 +542,10 @@ namespace valsalva::fluid
     std::set<types::global_dof_index> in_region;
     std::map<types::global_dof_index, double> depth;
     for (const auto &[dof, point] : support_points)
-      if (excluded_surface_->contains(point))
+      if (const auto location = excluded_surface_->locate(point); location.in_region)
         in_region.insert(dof);
       else
-        depth[dof] = excluded_surface_->depth_inside(point);
+        depth[dof] = location.depth_inside;
     std::vector<types::global_dof_index> at_rest(in_region.begin(), in_region.end());
     std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
     const unsigned int                   n_velocities = dim * fe_.base_element(0).n_dofs_per_cell();
@@ -554,7 +566,11 @@ namespace valsalva::fluid
           if (3 * inside > n_velocities && shallow)
             for (unsigned int i = 0; i < dofs.size(); ++i)
               if (fe_.system_to_component_index(i).first < dim)
-                at_rest.push_back(dofs[i]);
+                {
+                  at_rest.push_back(dofs[i]);
+                  if (!in_region.count(dofs[i]))
+                    excluded_depth_ = std::max(excluded_depth_, depth[dofs[i]]);
+                }
         }
     std::sort(at_rest.begin(), at_rest.end());
     at_rest.erase(std::unique(at_rest.begin(), at_rest.end()), at_rest.end());
@@ -725,8 +741,95 @@ namespace valsalva::fluid
     data.higher_order_elements = parameters_.velocity_degree > 2;
     data.smoother_sweeps       = 2;
     data.aggregation_threshold = 0.02;
-    pressure_laplace_amg_->initialize(pressure_laplace_.block(1, 1), data);
+    if (uses_algebraic_pressure_laplace())
+      {
+        build_algebraic_pressure_laplace();
+        pressure_laplace_amg_->initialize(algebraic_pressure_laplace_, data);
+      }
+    else
+      pressure_laplace_amg_->initialize(pressure_laplace_.block(1, 1), data);
     pressure_operators_valid_ = true;
+  }
+
+  template <int dim>
+  bool NavierStokes<dim>::uses_algebraic_pressure_laplace() const
+  {
+    if (parameters_.pressure_laplacian == "automatic")
+      return excluded_surface_ != nullptr;
+    return parameters_.pressure_laplacian == "algebraic";
+  }
+
+  template <int dim>
+  void NavierStokes<dim>::build_algebraic_pressure_laplace()
+  {
+    // D: the row-sum lumped velocity mass, D_k = int phi_k (positive for Q2 and Q1 on hexes).
+    BlockVector lumped_mass(owned_partitioning_, communicator());
+    {
+      const QGauss<dim>  quadrature(parameters_.velocity_degree + 1);
+      FEValues<dim>      fe_values(*mapping_, fe_, quadrature, update_values | update_JxW_values);
+      const unsigned int n = fe_.n_dofs_per_cell();
+      Vector<double>     cell_mass(n);
+      std::vector<types::global_dof_index> dofs(n);
+      for (const auto &cell : dof_handler_.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell_mass = 0;
+            for (unsigned int i = 0; i < n; ++i)
+              if (const unsigned int c = fe_.system_to_component_index(i).first; c < dim)
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  cell_mass(i) += fe_values.shape_value_component(i, q, c) * fe_values.JxW(q);
+            cell->get_dof_indices(dofs);
+            AffineConstraints<double>().distribute_local_to_global(cell_mass, dofs, lumped_mass);
+          }
+      lumped_mass.compress(VectorOperation::add);
+    }
+    TrilinosWrappers::MPI::Vector inverse_mass = lumped_mass.block(0);
+    for (const auto i : owned_partitioning_[0])
+      inverse_mass(i) = 1.0 / lumped_mass.block(0)(i);
+    inverse_mass.compress(VectorOperation::insert);
+    // B D^{-1} B^T from the gradient block B^T, whose rows of constrained velocities (walls, the
+    // excluded region, hanging nodes) the assembly left empty: what the Schur complement sees.
+    TrilinosWrappers::SparseMatrix product;
+    system_matrix_.block(0, 1).Tmmult(product, system_matrix_.block(0, 1), inverse_mass);
+    // The rows of constrained pressures are empty; ConstrainedPressureRows inverts them exactly,
+    // but AMG needs a diagonal there: the product's mean diagonal keeps the scale.
+    const IndexSet &rows = owned_partitioning_[1];
+    TrilinosWrappers::SparsityPattern pattern(rows, rows, communicator());
+    double diagonal_sum = 0;
+    unsigned int n_diagonals = 0;
+    for (const auto r : rows)
+      {
+        pattern.add(r, r);
+        for (auto entry = product.begin(r); entry != product.end(r); ++entry)
+          {
+            pattern.add(r, entry->column());
+            if (entry->column() == r && entry->value() != 0)
+              {
+                diagonal_sum += entry->value();
+                ++n_diagonals;
+              }
+          }
+      }
+    pattern.compress();
+    diagonal_sum = Utilities::MPI::sum(diagonal_sum, communicator());
+    n_diagonals  = Utilities::MPI::sum(n_diagonals, communicator());
+    const double fill = n_diagonals > 0 ? diagonal_sum / n_diagonals : 1.0;
+    algebraic_pressure_laplace_.clear();
+    algebraic_pressure_laplace_.reinit(pattern);
+    for (const auto r : rows)
+      {
+        bool has_diagonal = false;
+        for (auto entry = product.begin(r); entry != product.end(r); ++entry)
+          if (entry->value() != 0)
+            {
+              algebraic_pressure_laplace_.set(r, entry->column(), entry->value());
+              has_diagonal = has_diagonal || entry->column() == r;
+            }
+        if (!has_diagonal)
+          algebraic_pressure_laplace_.set(r, r, fill);
+      }
+    algebraic_pressure_laplace_.compress(VectorOperation::insert);
   }
 
   namespace

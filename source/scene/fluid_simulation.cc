@@ -150,17 +150,10 @@ namespace valsalva
   {
     const auto &dofs    = solver_->dof_handler();
     const auto  at_rest = solver_->excluded_dofs() & dofs.locally_owned_dofs();
-    std::map<types::global_dof_index, Point<dim>> support_points;
-    DoFTools::map_dofs_to_support_points(solver_->mapping(), dofs, support_points,
-                                         solver_->fe().component_mask(FEValuesExtractors::Vector(0)));
-    double depth = 0;
-    for (const auto &[dof, point] : support_points)
-      if (at_rest.is_element(dof))
-        depth = std::max(depth, excluded_surface_->depth_inside(point));
     const auto &region = fluid_parameters_.excluded_region;
     log_ << "Excluded region (beyond part " << region.part << "'s surface " << format_boundary_ids(region.surface_ids)
          << "): " << Utilities::MPI::sum(at_rest.n_elements(), comm_) << " of " << dofs.n_dofs()
-         << " fluid DoFs held at rest, up to " << Utilities::MPI::max(depth, comm_)
+         << " fluid DoFs held at rest, up to " << Utilities::MPI::max(solver_->excluded_depth(), comm_)
          << " cm inside the surface (Depth tolerance " << region.depth_tolerance << ")." << std::endl;
   }
 

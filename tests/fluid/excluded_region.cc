@@ -17,6 +17,14 @@
 //    tolerance of 0.05, so the whole cell is held (the rule that keeps GMRES from the weakly
 //    tested pressures of nearly resting cells: without it, 120 iterations against 37). So the channel is again 0 < y < 1 (Q = 0.5 exactly), and GMRES needs at most 1.2 times the iterations
 //    of the edge on the node row.
+// 4. The Schur complement's pressure Laplacian (a property): the same off-row surface held node
+//    by node (Depth tolerance 0: the cells above y = 1 keep their bottom row of velocities free
+//    and test their pressures weakly), five time steps of 1e-4 from rest (the mass term
+//    rho alpha0/dt dominates the viscous one 230 to 1, as in the 3D root: 1e5 to 1), the velocity
+//    block by AMG. Linear solver/Pressure Laplacian = algebraic, B D^{-1} B^T, drops the held
+//    velocities exactly as the Schur complement B A^{-1} B^T does, so GMRES needs at most 1.2
+//    times the iterations of the surface on the node row (measured 1.0 on 1 and 2 ranks; the
+//    assembled Laplacian, which keeps the weakly tested cells' full stencil: 2.6).
 #include "../tests.h"
 
 #include <valsalva/fluid/excluded_region.h>
@@ -126,4 +134,24 @@ end
   check_range("surface off the node row: GMRES iterations / on the row", off["linear_iterations"].back() /
                                                                             csv["linear_iterations"].back(),
               0, 1.2);
+
+  const auto unsteady = [&](const std::string &text, const std::string &name, const std::string &laplacian) {
+    const std::string edited =
+      replace(replace(replace(replace(text, "set Depth tolerance      = 0.05", "set Depth tolerance      = 0"),
+                              "  set Mode = steady\n", "  set Mode = unsteady\n  set Time step = 1e-4\n  set End time = 5e-4\n"),
+                      "subsection Fluid\n",
+                      "subsection Fluid\n  subsection Linear solver\n    set Velocity block solver = amg\n"
+                      "    set Pressure Laplacian = " + laplacian + "\n  end\n"),
+              "excluded_output", name + "_output");
+    run_scene_reporting_status(edited, name + ".prm");
+    double iterations = 0;
+    for (const double i : read_csv_columns(name + "_output/timeseries.csv")["linear_iterations"])
+      iterations += i;
+    return iterations;
+  };
+  const double on_row_iterations  = unsteady(scene, "on_row_algebraic", "algebraic");
+  const double off_row_iterations = unsteady(replace(scene, "0, 0 : 2, 1 : true", "0, 0 : 2, 1.03 : true"),
+                                             "off_row_algebraic", "algebraic");
+  check_range("time steps, held node by node off the row, algebraic L_p: GMRES iterations / on the row",
+              off_row_iterations / on_row_iterations, 0, 1.2);
 }

@@ -49,15 +49,20 @@ namespace valsalva::fluid
     SurfaceExterior(const dealii::Triangulation<dim> &mesh, const std::set<dealii::types::boundary_id> &ids,
                     const std::string &entry);
     ~SurfaceExterior();
-    bool contains(const dealii::Point<dim> &x) const;
-    /// How far @p x lies on the inner side of the surface, along the nearest face's normal
-    /// (0 on the outer side): what the region's cell rule takes in beyond the surface.
-    double depth_inside(const dealii::Point<dim> &x) const;
+    /// Where a point lies, from one nearest-face query.
+    struct Location
+    {
+      bool   in_region;    ///< on the outer side, within the rims
+      double depth_inside; ///< along the nearest face's normal on the inner side (0 on the outer side)
+    };
+    Location locate(const dealii::Point<dim> &x) const;
+    bool     contains(const dealii::Point<dim> &x) const { return locate(x).in_region; }
+    /// How far @p x lies on the inner side of the surface: what the region's cell rule takes in
+    /// beyond the surface.
+    double depth_inside(const dealii::Point<dim> &x) const { return locate(x).depth_inside; }
     unsigned int n_faces() const { return centres_.size(); }
 
   private:
-    std::size_t nearest_face(const dealii::Point<dim> &x) const;
-
     std::vector<dealii::Point<dim>>     centres_;
     std::vector<dealii::Tensor<1, dim>> normals_;   ///< unit, out of the mesh
     std::vector<double>                 diameters_; ///< of each face

@@ -59,6 +59,7 @@ namespace valsalva::fluid
     unsigned int rebuild_cost_iterations = 40; ///< ... or once the excess GMRES iterations add up to this
     std::string  velocity_solver        = "automatic"; ///< automatic | amg | ilu | direct
     double       ilu_diffusion_number   = 0.5;
+    std::string  pressure_laplacian     = "automatic"; ///< automatic | assembled | algebraic
 
     bool         newton                = true; ///< steady: Newton, else Picard
     double       nonlinear_tolerance   = 1e-10; ///< steady: relative nonlinear residual
@@ -114,6 +115,9 @@ namespace valsalva::fluid
     void set_excluded_region(std::shared_ptr<const SurfaceExterior<dim>> surface, const double depth_tolerance);
     /// The locally relevant DoFs held at rest by the excluded region (empty without one).
     const dealii::IndexSet &excluded_dofs() const { return excluded_dofs_; }
+    /// How far inside the region's surface (cm) the velocities held at rest reach on this rank:
+    /// the cell rule's take (at most the depth tolerance; 0 without a region).
+    double excluded_depth() const { return excluded_depth_; }
     /// The system matrix, new from its sparsity pattern (hanging-node constraints only).
     void reinit_system_matrix();
     /// u = the initial velocity expression at @p time, p = 0; history reset (next step is BDF1).
@@ -239,6 +243,9 @@ namespace valsalva::fluid
     /// Adds the forces of other effects to system_rhs_ (not on constrained rows).
     void add_external_force();
     void assemble_pressure_operators();
+    /// algebraic_pressure_laplace_ from the assembled system's gradient block.
+    void build_algebraic_pressure_laplace();
+    bool uses_algebraic_pressure_laplace() const;
     /// b with b.u = int u.n over boundary @p id, condensed with the constraints.
     dealii::TrilinosWrappers::MPI::Vector assemble_flux_functional(const dealii::types::boundary_id id) const;
     /// Solves the assembled system; @p constraints are then applied to the solution.
@@ -272,6 +279,7 @@ namespace valsalva::fluid
     std::shared_ptr<const SurfaceExterior<dim>>     excluded_surface_;
     double                                          excluded_depth_tolerance_ = 0;
     dealii::IndexSet                                excluded_dofs_;
+    double                                          excluded_depth_ = 0;
 
     BlockMatrix system_matrix_;
     /// The velocity block's values with the constant terms only (time steps add the convection).
@@ -281,6 +289,8 @@ namespace valsalva::fluid
     double                                 constant_terms_mass_  = 0; ///< rho alpha0 / dt they were assembled with
     BlockMatrix pressure_mass_;
     BlockMatrix pressure_laplace_;
+    /// B D^{-1} B^T (Linear solver/Pressure Laplacian = algebraic), when used.
+    dealii::TrilinosWrappers::SparseMatrix algebraic_pressure_laplace_;
     BlockVector system_rhs_;
     BlockVector solution_, old_solution_, older_solution_; // ghosted
     dealii::TrilinosWrappers::MPI::Vector external_force_;
