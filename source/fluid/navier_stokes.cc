@@ -759,77 +759,93 @@ namespace valsalva::fluid
     return parameters_.pressure_laplacian == "algebraic";
   }
 
-  template <int dim>
-  void NavierStokes<dim>::build_algebraic_pressure_laplace()
+  namespace
   {
-    // D: the row-sum lumped velocity mass, D_k = int phi_k (positive for Q2 and Q1 on hexes).
-    BlockVector lumped_mass(owned_partitioning_, communicator());
+    /// @p matrix with a diagonal entry added on each locally owned row of @p rows that has none
+    /// (the rows of constrained pressures are empty in B D^{-1} B^T): the mean diagonal, so that
+    /// AMG can smooth them at the matrix's scale. The preconditioner inverts those rows exactly.
+    void copy_with_filled_diagonal(const TrilinosWrappers::SparseMatrix &matrix, const IndexSet &rows,
+                                   const MPI_Comm comm, TrilinosWrappers::SparseMatrix &result)
     {
-      const QGauss<dim>  quadrature(parameters_.velocity_degree + 1);
-      FEValues<dim>      fe_values(*mapping_, fe_, quadrature, update_values | update_JxW_values);
-      const unsigned int n = fe_.n_dofs_per_cell();
-      Vector<double>     cell_mass(n);
-      std::vector<types::global_dof_index> dofs(n);
-      for (const auto &cell : dof_handler_.active_cell_iterators())
+      TrilinosWrappers::SparsityPattern pattern(rows, rows, comm);
+      double                            diagonal_sum = 0;
+      unsigned int                      n_diagonals  = 0;
+      for (const auto r : rows)
+        {
+          pattern.add(r, r);
+          for (auto entry = matrix.begin(r); entry != matrix.end(r); ++entry)
+            {
+              pattern.add(r, entry->column());
+              if (entry->column() == r && entry->value() != 0)
+                {
+                  diagonal_sum += entry->value();
+                  ++n_diagonals;
+                }
+            }
+        }
+      pattern.compress();
+      n_diagonals       = Utilities::MPI::sum(n_diagonals, comm);
+      const double fill = n_diagonals > 0 ? Utilities::MPI::sum(diagonal_sum, comm) / n_diagonals : 1.0;
+      result.clear();
+      result.reinit(pattern);
+      for (const auto r : rows)
+        {
+          bool has_diagonal = false;
+          for (auto entry = matrix.begin(r); entry != matrix.end(r); ++entry)
+            if (entry->value() != 0)
+              {
+                result.set(r, entry->column(), entry->value());
+                has_diagonal = has_diagonal || entry->column() == r;
+              }
+          if (!has_diagonal)
+            result.set(r, r, fill);
+        }
+      result.compress(VectorOperation::insert);
+    }
+
+    /// 1 / D_k on the locally owned velocity DoFs (block 0 of @p partitioning), D the row sums of
+    /// the velocity mass, D_k = int phi_k: positive for Q2 and Q1 on hexahedra.
+    template <int dim>
+    TrilinosWrappers::MPI::Vector inverse_lumped_velocity_mass(const Mapping<dim> &mapping, const DoFHandler<dim> &dofs,
+                                                               const std::vector<IndexSet> &partitioning, const MPI_Comm comm)
+    {
+      const FiniteElement<dim>            &fe = dofs.get_fe();
+      BlockVector                          lumped(partitioning, comm);
+      const QGauss<dim>                    quadrature(fe.degree + 1);
+      FEValues<dim>                        fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+      const unsigned int                   n = fe.n_dofs_per_cell();
+      Vector<double>                       cell_mass(n);
+      std::vector<types::global_dof_index> indices(n);
+      for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
             cell_mass = 0;
             for (unsigned int i = 0; i < n; ++i)
-              if (const unsigned int c = fe_.system_to_component_index(i).first; c < dim)
+              if (const unsigned int c = fe.system_to_component_index(i).first; c < dim)
                 for (unsigned int q = 0; q < quadrature.size(); ++q)
                   cell_mass(i) += fe_values.shape_value_component(i, q, c) * fe_values.JxW(q);
-            cell->get_dof_indices(dofs);
-            AffineConstraints<double>().distribute_local_to_global(cell_mass, dofs, lumped_mass);
+            cell->get_dof_indices(indices);
+            AffineConstraints<double>().distribute_local_to_global(cell_mass, indices, lumped);
           }
-      lumped_mass.compress(VectorOperation::add);
+      lumped.compress(VectorOperation::add);
+      TrilinosWrappers::MPI::Vector inverse = lumped.block(0);
+      for (const auto i : partitioning[0])
+        inverse(i) = 1.0 / lumped.block(0)(i);
+      inverse.compress(VectorOperation::insert);
+      return inverse;
     }
-    TrilinosWrappers::MPI::Vector inverse_mass = lumped_mass.block(0);
-    for (const auto i : owned_partitioning_[0])
-      inverse_mass(i) = 1.0 / lumped_mass.block(0)(i);
-    inverse_mass.compress(VectorOperation::insert);
+  } // namespace
+
+  template <int dim>
+  void NavierStokes<dim>::build_algebraic_pressure_laplace()
+  {
     // B D^{-1} B^T from the gradient block B^T, whose rows of constrained velocities (walls, the
     // excluded region, hanging nodes) the assembly left empty: what the Schur complement sees.
     TrilinosWrappers::SparseMatrix product;
-    system_matrix_.block(0, 1).Tmmult(product, system_matrix_.block(0, 1), inverse_mass);
-    // The rows of constrained pressures are empty; ConstrainedPressureRows inverts them exactly,
-    // but AMG needs a diagonal there: the product's mean diagonal keeps the scale.
-    const IndexSet &rows = owned_partitioning_[1];
-    TrilinosWrappers::SparsityPattern pattern(rows, rows, communicator());
-    double diagonal_sum = 0;
-    unsigned int n_diagonals = 0;
-    for (const auto r : rows)
-      {
-        pattern.add(r, r);
-        for (auto entry = product.begin(r); entry != product.end(r); ++entry)
-          {
-            pattern.add(r, entry->column());
-            if (entry->column() == r && entry->value() != 0)
-              {
-                diagonal_sum += entry->value();
-                ++n_diagonals;
-              }
-          }
-      }
-    pattern.compress();
-    diagonal_sum = Utilities::MPI::sum(diagonal_sum, communicator());
-    n_diagonals  = Utilities::MPI::sum(n_diagonals, communicator());
-    const double fill = n_diagonals > 0 ? diagonal_sum / n_diagonals : 1.0;
-    algebraic_pressure_laplace_.clear();
-    algebraic_pressure_laplace_.reinit(pattern);
-    for (const auto r : rows)
-      {
-        bool has_diagonal = false;
-        for (auto entry = product.begin(r); entry != product.end(r); ++entry)
-          if (entry->value() != 0)
-            {
-              algebraic_pressure_laplace_.set(r, entry->column(), entry->value());
-              has_diagonal = has_diagonal || entry->column() == r;
-            }
-        if (!has_diagonal)
-          algebraic_pressure_laplace_.set(r, r, fill);
-      }
-    algebraic_pressure_laplace_.compress(VectorOperation::insert);
+    system_matrix_.block(0, 1).Tmmult(product, system_matrix_.block(0, 1),
+                                      inverse_lumped_velocity_mass(*mapping_, dof_handler_, owned_partitioning_, communicator()));
+    copy_with_filled_diagonal(product, owned_partitioning_[1], communicator(), algebraic_pressure_laplace_);
   }
 
   namespace
