@@ -30,7 +30,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import demo_3d_accuracy as study  # noqa: E402
-from study_tools import flow_volumes  # noqa: E402
+from study_tools import flow_volumes, without_excluded_region  # noqa: E402
 import vtu  # noqa: E402
 
 START, TAIL = 0.60, 0.005
@@ -50,13 +50,6 @@ SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.
           + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
 SPLIT_PLANE = 1.0  # cm: across the leaflets (annulus at 0, commissures at about 1.6)
-
-
-def without_excluded_region(text):
-    """The scene with the blood pocket between wall and box (no Fluid/Excluded region)."""
-    edited = re.sub(r"  subsection Excluded region\n.*?\n  end\n", "", text, count=1, flags=re.S)
-    assert edited != text, "the demo scene is expected to have a Fluid/Excluded region"
-    return edited
 
 
 def flux_split(folder, z0=SPLIT_PLANE):

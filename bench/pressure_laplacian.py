@@ -26,7 +26,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import ROOT, executable  # noqa: E402
+from study_tools import ROOT, executable, without_excluded_region  # noqa: E402
 
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_pressure_laplacian"
@@ -50,12 +50,6 @@ def diastole_fluid_only(text):
         text, n = re.subn(pattern, new, text, count=1)
         assert n == 1, pattern
     return text
-
-
-def without_excluded_region(text):
-    edited = re.sub(r"  subsection Excluded region\n.*?\n  end\n", "", text, count=1, flags=re.S)
-    assert edited != text, "the demo scene is expected to have a Fluid/Excluded region"
-    return edited
 
 
 def run(name, text):

@@ -1,5 +1,5 @@
-"""Helpers shared by the benches: the executables, a scene's short variant, flow volumes, the
-closing volume, and the error-against-time plot."""
+"""Helpers shared by the benches: the executables, a scene's short variant, the root scene without
+its excluded region, flow volumes, the closing volume, and the error-against-time plot."""
 import os
 import re
 from pathlib import Path
@@ -24,6 +24,13 @@ def short_variant(text, output_directory, end_time, edits=()):
     for old, new in edits:
         text = text.replace(old, new)
     return text
+
+
+def without_excluded_region(text):
+    """The scene with the blood pocket between wall and box (no Fluid/Excluded region)."""
+    edited = re.sub(r"  subsection Excluded region\n.*?\n  end\n", "", text, count=1, flags=re.S)
+    assert edited != text, "the demo scene is expected to have a Fluid/Excluded region"
+    return edited
 
 
 def flow_volumes(t, q):
