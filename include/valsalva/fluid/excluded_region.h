@@ -57,9 +57,6 @@ namespace valsalva::fluid
     };
     Location locate(const dealii::Point<dim> &x) const;
     bool     contains(const dealii::Point<dim> &x) const { return locate(x).in_region; }
-    /// How far @p x lies on the inner side of the surface: what the region's cell rule takes in
-    /// beyond the surface.
-    double depth_inside(const dealii::Point<dim> &x) const { return locate(x).depth_inside; }
     unsigned int n_faces() const { return centres_.size(); }
 
   private:
