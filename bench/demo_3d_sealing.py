@@ -17,7 +17,7 @@ then holds blood, open to the outlet): the model before 21 December 2026. Writes
 doc/demo-3d-sealing.md (with --end, --dt or --leaflet-kernel: doc/demo-3d-sealing-to0.68.md and the like).
 
     bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
-                             [--open-pocket]
+                             [--open-pocket] [--grad-div 10,100]
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
@@ -34,6 +34,9 @@ from study_tools import flow_volumes, without_excluded_region  # noqa: E402
 import vtu  # noqa: E402
 
 START, TAIL = 0.60, 0.005
+# The leaflets take about 40 ms to stop sweeping under the load; after that they still rock
+# (periods of 10-20 ms), so the leak is the mean backflow from START + SETTLE to the end.
+SETTLE = 0.04
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
 END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0.62
 # Under the full load the Driessen leaflets stiffen, and their thin-wall step limit falls below
@@ -44,10 +47,15 @@ TIME_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
 # --dt DT: this step on every grid instead (to tell the step's share of what a run does).
 if "--dt" in sys.argv:
     TIME_STEPS = {n: float(sys.argv[sys.argv.index("--dt") + 1]) for n in TIME_STEPS}
+# --grad-div G1,G2: each grid at each of these Fluid/Grad-div stabilization values (the scene: 10),
+# which penalises the Taylor-Hood velocity's discrete divergence at the leaflets' pressure jump.
+GRAD_DIVS = ([float(g) for g in sys.argv[sys.argv.index("--grad-div") + 1].split(",")]
+             if "--grad-div" in sys.argv else [None])
 DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
 KERNEL = study.LEAFLET_KERNEL
 SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
-          + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else ""))
+          + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else "")
+          + ("_grad_div" if "--grad-div" in sys.argv else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
 SPLIT_PLANE = 1.0  # cm: across the leaflets (annulus at 0, commissures at about 1.6)
 
@@ -93,28 +101,35 @@ def flux_split(folder, z0=SPLIT_PLANE):
                 band=flux[~lumen & ~pocket].sum())
 
 
-def run(n, open_pocket=False):
+def run(n, open_pocket=False, grad_div=None):
     dt = TIME_STEPS[n]
     text = study.scene(n, dt, start=START, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL)
     if open_pocket:
         text = without_excluded_region(text)
-    name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "")
+    if grad_div is not None:
+        text, count = re.subn(r"set Grad-div stabilization *=.*", f"set Grad-div stabilization = {grad_div:g}", text)
+        assert count == 1, "the scene has no Fluid/Grad-div stabilization entry to replace"
+    name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "") + (f"-grad-div-{grad_div:g}" if grad_div is not None else "")
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
     summary, _, rows = study.run_scene(text, WORK, name)
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0),
-               pocket="blood" if open_pocket else "excluded")
+               pocket="blood" if open_pocket else "excluded", grad_div=10 if grad_div is None else grad_div)
     if summary["status"] != "completed":
         row["error"] = summary.get("error", "no summary").strip()[:200]
         return row
     t = [float(r["time"]) for r in rows]
     q = [float(r["Q_in"]) for r in rows]
     dp = [float(r["P_out"]) - float(r["P_in"]) for r in rows]
+    def mean_backflow(since):
+        steps = [i for i in range(1, len(t)) if t[i] >= since - 1e-12]
+        return -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in steps) / (t[steps[-1]] - t[steps[0] - 1])
+
     tail = [i for i in range(1, len(t)) if t[i] >= END - TAIL - 1e-12]
-    tail_time = t[tail[-1]] - t[tail[0] - 1]
-    leak_rate = -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in tail) / tail_time
+    leak_rate = mean_backflow(END - TAIL)
+    settled_rate = mean_backflow(START + SETTLE) if END > START + SETTLE + 2 * TAIL else None
     _, backward = flow_volumes(t, q)
     leaflet = lambda quantity: max(float(rows[-1][k]) for k in rows[0] if k.startswith("leaflet-") and k.endswith(quantity))
-    row.update(backward=backward, leak_rate=leak_rate, per_diastole=leak_rate * DIASTOLE,
+    row.update(backward=backward, leak_rate=leak_rate, per_diastole=leak_rate * DIASTOLE, settled_rate=settled_rate,
                pressure_difference=sum(dp[i] for i in tail) / len(tail), peak_backflow=-min(q),
                displacement=leaflet("_max_displacement"), leaflet_speed=leaflet("_max_velocity"),
                split=flux_split(WORK / name))
@@ -123,7 +138,8 @@ def run(n, open_pocket=False):
 
 def main():
     grids = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
-    rows = [run(n, open_pocket) for n in grids for open_pocket in ([False, True] if "--open-pocket" in sys.argv else [False])]
+    rows = [run(n, open_pocket, grad_div) for n in grids for grad_div in GRAD_DIVS
+            for open_pocket in ([False, True] if "--open-pocket" in sys.argv else [False])]
     kernel = KERNEL or "IB_6"
     lines = ["# The closed 3D valve under the full diastolic load", "",
              f"`bench/demo_3d_sealing.py{' --leaflet-kernel ' + KERNEL if KERNEL else ''}`: `prm/aortic_root_demo.prm` "
@@ -134,20 +150,23 @@ def main():
              f"per diastole: that rate times {DIASTOLE} s (goal: under 1 ml per beat). The pocket between wall and box: "
              "excluded (Fluid/Excluded region, the scene) or blood (--open-pocket). The last four columns: the end flux "
              f"(ml/s, + toward the aorta) through the plane z = {SPLIT_PLANE} cm across the leaflets, in all, in the lumen, "
-             "in the wall's band and in the pocket.", "",
-             f"| n | pocket | Q2 node spacing (cm) | dt (s) | wall time (s) | peak backflow (ml/s) | backflow in {(END - START) * 1000:.0f} ms (ml) | "
-             "aortic - LV pressure, last 5 ms (mmHg) | end backflow (ml/s) | at that rate per diastole (ml) | leaflet displacement (cm) | "
+             "in the wall's band and in the pocket. Settled backflow: the mean from "
+             f"{START + SETTLE:g} s (when the window runs on past that), the leaflets rocking but no longer sweeping.", "",
+             f"| n | pocket | grad-div (P) | Q2 node spacing (cm) | dt (s) | wall time (s) | peak backflow (ml/s) | backflow in {(END - START) * 1000:.0f} ms (ml) | "
+             "aortic - LV pressure, last 5 ms (mmHg) | end backflow (ml/s) | at that rate per diastole (ml) | "
+             f"settled backflow (ml/s) | at that rate per diastole (ml) | leaflet displacement (cm) | "
              "leaflet speed at the end (cm/s) | plane flux | lumen | wall band | pocket |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r["status"] != "completed":
-            lines.append(f"| {r['n']} | {r['pocket']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | failed: {r.get('error', '')} "
-                         "| | | | | | | | | | |")
+            lines.append(f"| {r['n']} | {r['pocket']} | {r['grad_div']:g} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | "
+                         f"failed: {r.get('error', '')} | | | | | | | | | | | | |")
             continue
         split = r["split"]
-        lines.append(f"| {r['n']} | {r['pocket']} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | {r['peak_backflow']:.1f} | "
+        lines.append(f"| {r['n']} | {r['pocket']} | {r['grad_div']:g} | {r['spacing']:.3f} | {r['dt']:g} | {r['wall']:.0f} | {r['peak_backflow']:.1f} | "
                      f"{r['backward']:.3f} | {r['pressure_difference']:.1f} | {r['leak_rate']:.2f} | {r['per_diastole']:.2f} | "
-                     f"{r['displacement']:.3f} | {r['leaflet_speed']:.0f} | {split['total']:.1f} | {split['lumen']:.1f} | "
+                     + (f"{r['settled_rate']:.2f} | {r['settled_rate'] * DIASTOLE:.2f} | " if r['settled_rate'] is not None else "| | ")
+                     + f"{r['displacement']:.3f} | {r['leaflet_speed']:.0f} | {split['total']:.1f} | {split['lumen']:.1f} | "
                      f"{split['band']:.1f} | {split['pocket']:.1f} |")
     lines.append("")
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
