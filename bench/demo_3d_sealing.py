@@ -15,9 +15,11 @@ and crosses the wall below the leaflets. --open-pocket also
 runs each grid without the scene's Fluid/Excluded region (the pocket between wall and box
 then holds blood, open to the outlet): the model before 21 December 2026. Writes
 doc/demo-3d-sealing.md (with --end, --dt or --leaflet-kernel: doc/demo-3d-sealing-to0.68.md and the like).
+--table-only (implies --reuse) starts no run: it tabulates those of the given grids and values that
+completed, so that runs made by separate invocations share one table.
 
     bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
-                             [--open-pocket] [--grad-div 10,100]
+                             [--open-pocket] [--grad-div 10,100] [--table-only]
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
@@ -111,6 +113,10 @@ def run(n, open_pocket=False, grad_div=None):
         assert count == 1, "the scene has no Fluid/Grad-div stabilization entry to replace"
     name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "") + (f"-grad-div-{grad_div:g}" if grad_div is not None else "")
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
+    prm = WORK / f"{name}.prm"
+    if "--table-only" in sys.argv and not ((WORK / name / "summary.json").exists() and prm.exists()
+                                           and study.settings(prm.read_text()) == study.settings(text)):
+        return None
     summary, _, rows = study.run_scene(text, WORK, name)
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0),
                pocket="blood" if open_pocket else "excluded", grad_div=10 if grad_div is None else grad_div)
@@ -138,8 +144,11 @@ def run(n, open_pocket=False, grad_div=None):
 
 def main():
     grids = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
+    if "--table-only" in sys.argv and "--reuse" not in sys.argv:
+        sys.argv.append("--reuse")
     rows = [run(n, open_pocket, grad_div) for n in grids for grad_div in GRAD_DIVS
             for open_pocket in ([False, True] if "--open-pocket" in sys.argv else [False])]
+    rows = [row for row in rows if row is not None]
     kernel = KERNEL or "IB_6"
     lines = ["# The closed 3D valve under the full diastolic load", "",
              f"`bench/demo_3d_sealing.py{' --leaflet-kernel ' + KERNEL if KERNEL else ''}`: `prm/aortic_root_demo.prm` "
