@@ -111,12 +111,18 @@ def settings(text):
     return [line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#")]
 
 
+def ran_before(text, work, name):
+    """Whether work/<name> holds a finished run (summary.json) of the same settings as the scene text."""
+    prm = work / f"{name}.prm"
+    return prm.exists() and settings(prm.read_text()) == settings(text) and (work / name / "summary.json").exists()
+
+
 def run_scene(text, work, name):
     """Runs the scene text as work/<name>.prm on 2 ranks (with --reuse, unless an earlier run of
     the same settings completed) and returns its summary, log and timeseries rows."""
     prm, folder, log_file = work / f"{name}.prm", work / name, work / f"{name}.log"
     summary_file = folder / "summary.json"
-    if not ("--reuse" in sys.argv and prm.exists() and settings(prm.read_text()) == settings(text) and summary_file.exists()):
+    if not ("--reuse" in sys.argv and ran_before(text, work, name)):
         work.mkdir(parents=True, exist_ok=True)
         prm.write_text(text)
         with open(log_file, "w") as log:

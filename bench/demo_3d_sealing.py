@@ -113,13 +113,12 @@ def run(n, open_pocket=False, grad_div=None):
         assert count == 1, "the scene has no Fluid/Grad-div stabilization entry to replace"
     name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "") + (f"-grad-div-{grad_div:g}" if grad_div is not None else "")
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
-    prm = WORK / f"{name}.prm"
-    if "--table-only" in sys.argv and not ((WORK / name / "summary.json").exists() and prm.exists()
-                                           and study.settings(prm.read_text()) == study.settings(text)):
+    if "--table-only" in sys.argv and not study.ran_before(text, WORK, name):
         return None
     summary, _, rows = study.run_scene(text, WORK, name)
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0),
-               pocket="blood" if open_pocket else "excluded", grad_div=10 if grad_div is None else grad_div)
+               pocket="blood" if open_pocket else "excluded",
+               grad_div=float(re.search(r"set Grad-div stabilization *= *(\S+)", text).group(1)))
     if summary["status"] != "completed":
         row["error"] = summary.get("error", "no summary").strip()[:200]
         return row
