@@ -19,7 +19,7 @@ doc/demo-3d-sealing.md (with --end, --dt or --leaflet-kernel: doc/demo-3d-sealin
 completed, so that runs made by separate invocations share one table.
 
     bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
-                             [--open-pocket] [--grad-div 10,100] [--table-only]
+                             [--open-pocket] [--grad-div 10,100] [--leaflet-points quadrature] [--table-only]
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
@@ -32,7 +32,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import demo_3d_accuracy as study  # noqa: E402
-from study_tools import flow_volumes, without_excluded_region  # noqa: E402
+from study_tools import flow_volumes, with_grad_div, without_excluded_region  # noqa: E402
 import vtu  # noqa: E402
 
 START, TAIL = 0.60, 0.005
@@ -53,11 +53,15 @@ if "--dt" in sys.argv:
 # which penalises the Taylor-Hood velocity's discrete divergence at the leaflets' pressure jump.
 GRAD_DIVS = ([float(g) for g in sys.argv[sys.argv.index("--grad-div") + 1].split(",")]
              if "--grad-div" in sys.argv else [None])
+# --leaflet-points quadrature: the leaflets coupled at Gauss points chosen by Point density (the
+# force density spread) instead of their P2 nodes (the scene), to tell whether the nodes' gaps leak.
+LEAFLET_POINTS = sys.argv[sys.argv.index("--leaflet-points") + 1] if "--leaflet-points" in sys.argv else "nodes"
+assert LEAFLET_POINTS in ("nodes", "quadrature"), f"--leaflet-points {LEAFLET_POINTS}: nodes or quadrature"
 DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
 KERNEL = study.LEAFLET_KERNEL
 SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
           + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else "")
-          + ("_grad_div" if "--grad-div" in sys.argv else ""))
+          + ("_grad_div" if "--grad-div" in sys.argv else "") + ("_quadrature" if LEAFLET_POINTS == "quadrature" else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
 SPLIT_PLANE = 1.0  # cm: across the leaflets (annulus at 0, commissures at about 1.6)
 
@@ -109,8 +113,10 @@ def run(n, open_pocket=False, grad_div=None):
     if open_pocket:
         text = without_excluded_region(text)
     if grad_div is not None:
-        text, count = re.subn(r"set Grad-div stabilization *=.*", f"set Grad-div stabilization = {grad_div:g}", text)
-        assert count == 1, "the scene has no Fluid/Grad-div stabilization entry to replace"
+        text = with_grad_div(text, grad_div)
+    if LEAFLET_POINTS == "quadrature":
+        text, count = re.subn(r"set Coupling points *= *nodes", "set Coupling points = quadrature", text)
+        assert count == 3, "the scene does not couple its three leaflets at their nodes"
     name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "") + (f"-grad-div-{grad_div:g}" if grad_div is not None else "")
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
     if "--table-only" in sys.argv and not study.ran_before(text, WORK, name):
@@ -152,7 +158,7 @@ def main():
     lines = ["# The closed 3D valve under the full diastolic load", "",
              f"`bench/demo_3d_sealing.py{' --leaflet-kernel ' + KERNEL if KERNEL else ''}`: `prm/aortic_root_demo.prm` "
              f"from t = {START} s (LV 5 mmHg, Windkessel 80 mmHg) to {END} s on n x n x 2n Q2 cells, "
-             f"leaflets refined with the grid and coupled at their nodes with {kernel}, 2 ranks, one run at a time. "
+             f"leaflets refined with the grid and coupled at their {'nodes' if LEAFLET_POINTS == 'nodes' else 'Gauss points (Point density 2)'} with {kernel}, 2 ranks, one run at a time. "
              f"End backflow: the mean over the last {TAIL * 1000:.0f} ms; it is the leak through the closed valve only "
              "once the leaflets have stopped (their largest node speed at the end, the last column); "
              f"per diastole: that rate times {DIASTOLE} s (goal: under 1 ml per beat). The pocket between wall and box: "

@@ -1,5 +1,5 @@
 """Helpers shared by the benches: the executables, a scene's short variant, the root scene without
-its excluded region, flow volumes, the closing volume, and the error-against-time plot."""
+its excluded region or with another grad-div, flow volumes, the closing volume, and the error-against-time plot."""
 import os
 import re
 from pathlib import Path
@@ -31,6 +31,13 @@ def without_excluded_region(text):
     edited = re.sub(r"  subsection Excluded region\n.*?\n  end\n", "", text, count=1, flags=re.S)
     assert edited != text, "the demo scene is expected to have a Fluid/Excluded region"
     return edited
+
+
+def with_grad_div(text, grad_div):
+    """The scene with Fluid/Grad-div stabilization = grad_div."""
+    text, count = re.subn(r"set Grad-div stabilization *=.*", f"set Grad-div stabilization = {grad_div:g}", text)
+    assert count == 1, "the scene has no Fluid/Grad-div stabilization entry to replace"
+    return text
 
 
 def flow_volumes(t, q):

@@ -4,6 +4,7 @@
 #include <valsalva/fluid/cell_terms.h>
 #include <valsalva/fluid/component_block_adder.h>
 #include <valsalva/fluid/navier_stokes.h>
+#include <valsalva/fluid/scaled_normal_product.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/distributed/solution_transfer.h>
@@ -761,48 +762,6 @@ namespace valsalva::fluid
 
   namespace
   {
-    /// @p matrix with a diagonal entry added on each locally owned row of @p rows that has none
-    /// (the rows of constrained pressures are empty in B D^{-1} B^T): the mean diagonal, so that
-    /// AMG can smooth them at the matrix's scale. The preconditioner inverts those rows exactly.
-    void copy_with_filled_diagonal(const TrilinosWrappers::SparseMatrix &matrix, const IndexSet &rows,
-                                   const MPI_Comm comm, TrilinosWrappers::SparseMatrix &result)
-    {
-      TrilinosWrappers::SparsityPattern pattern(rows, rows, comm);
-      double                            diagonal_sum = 0;
-      unsigned int                      n_diagonals  = 0;
-      for (const auto r : rows)
-        {
-          pattern.add(r, r);
-          for (auto entry = matrix.begin(r); entry != matrix.end(r); ++entry)
-            {
-              pattern.add(r, entry->column());
-              if (entry->column() == r && entry->value() != 0)
-                {
-                  diagonal_sum += entry->value();
-                  ++n_diagonals;
-                }
-            }
-        }
-      pattern.compress();
-      n_diagonals       = Utilities::MPI::sum(n_diagonals, comm);
-      const double fill = n_diagonals > 0 ? Utilities::MPI::sum(diagonal_sum, comm) / n_diagonals : 1.0;
-      result.clear();
-      result.reinit(pattern);
-      for (const auto r : rows)
-        {
-          bool has_diagonal = false;
-          for (auto entry = matrix.begin(r); entry != matrix.end(r); ++entry)
-            if (entry->value() != 0)
-              {
-                result.set(r, entry->column(), entry->value());
-                has_diagonal = has_diagonal || entry->column() == r;
-              }
-          if (!has_diagonal)
-            result.set(r, r, fill);
-        }
-      result.compress(VectorOperation::insert);
-    }
-
     /// 1 / D_k on the locally owned velocity DoFs (block 0 of @p partitioning), D the row sums of
     /// the velocity mass, D_k = int phi_k: positive for Q2 and Q1 on hexahedra.
     template <int dim>
@@ -842,10 +801,9 @@ namespace valsalva::fluid
   {
     // B D^{-1} B^T from the gradient block B^T, whose rows of constrained velocities (walls, the
     // excluded region, hanging nodes) the assembly left empty: what the Schur complement sees.
-    TrilinosWrappers::SparseMatrix product;
-    system_matrix_.block(0, 1).Tmmult(product, system_matrix_.block(0, 1),
-                                      inverse_lumped_velocity_mass(*mapping_, dof_handler_, owned_partitioning_, communicator()));
-    copy_with_filled_diagonal(product, owned_partitioning_[1], communicator(), algebraic_pressure_laplace_);
+    scaled_normal_product(system_matrix_.block(0, 1),
+                          inverse_lumped_velocity_mass(*mapping_, dof_handler_, owned_partitioning_, communicator()),
+                          owned_partitioning_[1], algebraic_pressure_laplace_);
   }
 
   namespace
