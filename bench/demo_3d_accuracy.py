@@ -117,16 +117,19 @@ def ran_before(text, work, name):
     return prm.exists() and settings(prm.read_text()) == settings(text) and (work / name / "summary.json").exists()
 
 
-def run_scene(text, work, name):
+def run_scene(text, work, name, restart=None):
     """Runs the scene text as work/<name>.prm on 2 ranks (with --reuse, unless an earlier run of
-    the same settings completed) and returns its summary, log and timeseries rows."""
+    the same settings completed) and returns its summary, log and timeseries rows. @p restart:
+    a checkpoint folder inside work/<name> to resume from (valsalva --restart) instead of
+    starting at the scene's Start time."""
     prm, folder, log_file = work / f"{name}.prm", work / name, work / f"{name}.log"
     summary_file = folder / "summary.json"
     if not ("--reuse" in sys.argv and ran_before(text, work, name)):
         work.mkdir(parents=True, exist_ok=True)
         prm.write_text(text)
+        command = [str(VALSALVA)] + (["--restart", str(restart)] if restart else []) + [str(prm)]
         with open(log_file, "w") as log:
-            subprocess.run(["mpirun", "-np", "2", str(VALSALVA), str(prm)], cwd=ROOT, env=MPI_ENV, stdout=log,
+            subprocess.run(["mpirun", "-np", "2"] + command, cwd=ROOT, env=MPI_ENV, stdout=log,
                            stderr=subprocess.STDOUT)
     summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
     completed = summary["status"] == "completed"

@@ -9,11 +9,12 @@ scene: 10). Grad-div 100 held the wall of the closed valve at n = 12 over a long
 For each value: the wall time, GMRES iterations per step, the forward and backward volume, the
 peak inflow, the peak speed, the leaflets' largest displacement and node speed at the end, the
 wall's largest elastic energy and the velocity divergence (L2) at the end; in brackets the
-difference from the first value. Writes doc/demo-3d-grad-div.md.
+difference from the first value. Writes doc/demo-3d-grad-div.md (--grid 8) or
+doc/demo-3d-grad-div-n<grid>.md.
 
     bench/demo_3d_grad_div.py [--reuse] [--grad-div 10,100] [--grid 8]
                               (from the repository root, after scripts/run-demo built the model)
-n = 8 takes about 2 minutes per value on this machine's 2 cores.
+n = 8 takes about 2 minutes per value on this machine's 2 cores, n = 12 about 8.
 """
 import sys
 from pathlib import Path
@@ -80,7 +81,7 @@ def main():
             cells.append(cell)
         lines.append(f"| {r['grad_div']:g} | " + " | ".join(cells) + " |")
     lines.append("")
-    out = study.ROOT / "doc" / "demo-3d-grad-div.md"
+    out = study.ROOT / "doc" / ("demo-3d-grad-div.md" if GRID == 8 else f"demo-3d-grad-div-n{GRID}.md")
     out.write_text("\n".join(lines))
     print("\n".join(lines))
 

@@ -17,14 +17,20 @@ then holds blood, open to the outlet): the model before 21 December 2026. Writes
 doc/demo-3d-sealing.md (with --end, --dt or --leaflet-kernel: doc/demo-3d-sealing-to0.68.md and the like).
 --table-only (implies --reuse) starts no run: it tabulates those of the given grids and values that
 completed, so that runs made by separate invocations share one table.
+--extend-from T: each run resumes from the last checkpoint of the same run to --end T (this
+bench's folder for that end, which must have completed: a run writes a checkpoint at its end)
+and goes on to --end; its timeseries holds the whole window, and the wall time is both parts'.
 
     bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
                              [--open-pocket] [--grad-div 10,100] [--leaflet-points quadrature] [--table-only]
+                             [--extend-from 0.66]
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
 import glob
+import json
 import re
+import shutil
 import sys
 from pathlib import Path
 
@@ -63,6 +69,25 @@ SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.
           + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else "")
           + ("_grad_div" if "--grad-div" in sys.argv else "") + ("_quadrature" if LEAFLET_POINTS == "quadrature" else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
+EXTEND_FROM = float(sys.argv[sys.argv.index("--extend-from") + 1]) if "--extend-from" in sys.argv else None
+if EXTEND_FROM is not None:
+    assert START < EXTEND_FROM < END, f"--extend-from {EXTEND_FROM:g}: between the start {START:g} and --end {END:g}"
+    EARLIER_WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX.replace(f"_to{END:g}", f"_to{EXTEND_FROM:g}" if EXTEND_FROM != 0.62 else ""))
+
+
+def extend(name):
+    """Copies the run to EXTEND_FROM into WORK/name and returns its last checkpoint, and the
+    earlier run's wall time; exits with a message if that run is missing or did not complete."""
+    earlier = EARLIER_WORK / name
+    summary_file = earlier / "summary.json"
+    summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
+    if summary["status"] != "completed" or not summary.get("latest_checkpoint"):
+        sys.exit(f"bench/demo_3d_sealing.py --extend-from {EXTEND_FROM:g}: {earlier} holds no completed run "
+                 f"(status: {summary['status']}); run the bench with --end {EXTEND_FROM:g} first")
+    checkpoint = Path(summary["latest_checkpoint"])
+    shutil.rmtree(WORK / name, ignore_errors=True)
+    shutil.copytree(earlier, WORK / name)
+    return WORK / name / "checkpoints" / checkpoint.name, summary["wall_time"]
 SPLIT_PLANE = 1.0  # cm: across the leaflets (annulus at 0, commissures at about 1.6)
 
 
@@ -121,8 +146,13 @@ def run(n, open_pocket=False, grad_div=None):
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
     if "--table-only" in sys.argv and not study.ran_before(text, WORK, name):
         return None
-    summary, _, rows = study.run_scene(text, WORK, name)
-    row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0),
+    restart, earlier_wall = (None, 0)
+    if EXTEND_FROM is not None and not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)):
+        restart, earlier_wall = extend(name)
+    elif EXTEND_FROM is not None:
+        earlier_wall = json.loads((EARLIER_WORK / name / "summary.json").read_text())["wall_time"]
+    summary, _, rows = study.run_scene(text, WORK, name, restart)
+    row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0) + earlier_wall,
                pocket="blood" if open_pocket else "excluded",
                grad_div=float(re.search(r"set Grad-div stabilization *= *(\S+)", text).group(1)))
     if summary["status"] != "completed":
@@ -165,7 +195,9 @@ def main():
              "excluded (Fluid/Excluded region, the scene) or blood (--open-pocket). The last four columns: the end flux "
              f"(ml/s, + toward the aorta) through the plane z = {SPLIT_PLANE} cm across the leaflets, in all, in the lumen, "
              "in the wall's band and in the pocket. Settled backflow: the mean from "
-             f"{START + SETTLE:g} s (when the window runs on past that), the leaflets rocking but no longer sweeping.", "",
+             f"{START + SETTLE:g} s (when the window runs on past that), the leaflets rocking but no longer sweeping."
+             + (f" --extend-from {EXTEND_FROM:g}: each run resumed from the end of the same run to {EXTEND_FROM:g} s "
+                "(its checkpoint); the wall time is both parts'." if EXTEND_FROM is not None else ""), "",
              f"| n | pocket | grad-div (P) | Q2 node spacing (cm) | dt (s) | wall time (s) | peak backflow (ml/s) | backflow in {(END - START) * 1000:.0f} ms (ml) | "
              "aortic - LV pressure, last 5 ms (mmHg) | end backflow (ml/s) | at that rate per diastole (ml) | "
              f"settled backflow (ml/s) | at that rate per diastole (ml) | leaflet displacement (cm) | "

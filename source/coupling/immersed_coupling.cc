@@ -19,6 +19,27 @@ namespace valsalva::coupling
 {
   using namespace dealii;
 
+  namespace
+  {
+    /// sum_q a_q b_q in four interleaved partial sums: independent additions that proceed in
+    /// parallel, where a single running sum waits on each addition before the next.
+    double dot_product(const double *a, const double *b, const unsigned int n)
+    {
+      double       s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+      unsigned int q  = 0;
+      for (; q + 4 <= n; q += 4)
+        {
+          s0 += a[q] * b[q];
+          s1 += a[q + 1] * b[q + 1];
+          s2 += a[q + 2] * b[q + 2];
+          s3 += a[q + 3] * b[q + 3];
+        }
+      for (; q < n; ++q)
+        s0 += a[q] * b[q];
+      return (s0 + s1) + (s2 + s3);
+    }
+  } // namespace
+
   void CouplingParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.declare_entry("Kernel", "IB_4", Patterns::Selection(kernel_names()),
@@ -648,40 +669,32 @@ namespace valsalva::coupling
       {
         const QGauss<dim> quadrature = kernel_quadrature();
         FEValues<dim>     values(fluid_mapping_, fe, quadrature, update_values | update_quadrature_points | update_JxW_values);
-        u.resize(quadrature.size());
-        std::vector<double>       K, reached_weights, point_sums;
-        std::vector<unsigned int> reached_points;
+        const unsigned int n_q = quadrature.size();
+        u.resize(n_q);
+        // The cell's velocity by component (u_d[q]), so that each point's sums run over
+        // contiguous weights and values.
+        std::array<std::vector<double>, dim> u_components;
+        for (auto &component : u_components)
+          component.resize(n_q);
+        std::vector<double> W;
         for (const auto &c : candidates_)
           {
             if (is_box(c) && c.reached.empty())
               continue;
             values.reinit(c.cell);
-            // The weights of all the points the cell's kernels reach, then the sums with the
-            // quadrature points outermost: each point's sum still runs over q in order (the same
-            // result to the bit), but the points' sums are independent, so they proceed in
-            // parallel instead of waiting on one addition after another (one point at a time,
-            // this loop was 14% of the 3D demo).
-            reached_points.clear();
-            reached_weights.clear();
-            for_each_weighted_point(c, values, K, [&](const unsigned int l, const std::vector<double> &W) {
-              reached_points.push_back(l);
-              reached_weights.insert(reached_weights.end(), W.begin(), W.end());
-            });
-            if (reached_points.empty()) // the velocity is evaluated only on cells that a kernel reaches
-              continue;
-            values[velocity].get_function_values(solution, u);
-            const unsigned int n_reached = reached_points.size(), n_q = quadrature.size();
-            point_sums.assign(n_reached * dim, 0.0);
-            for (unsigned int q = 0; q < n_q; ++q)
-              for (unsigned int p = 0; p < n_reached; ++p)
+            bool evaluated = false; // the velocity is evaluated only on cells that a kernel reaches
+            for_each_weighted_point(c, values, W, [&](const unsigned int l, const std::vector<double> &weights) {
+              if (!evaluated)
                 {
-                  const double w = reached_weights[p * n_q + q];
-                  for (unsigned int d = 0; d < dim; ++d)
-                    point_sums[p * dim + d] += w * u[q][d];
+                  values[velocity].get_function_values(solution, u);
+                  for (unsigned int q = 0; q < n_q; ++q)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      u_components[d][q] = u[q][d];
+                  evaluated = true;
                 }
-            for (unsigned int p = 0; p < n_reached; ++p)
               for (unsigned int d = 0; d < dim; ++d)
-                sums[reached_points[p] * dim + d] += point_sums[p * dim + d];
+                sums[l * dim + d] += dot_product(weights.data(), u_components[d].data(), n_q);
+            });
           }
       }
     std::vector<Tensor<1, dim>> result(points_.n_points());
