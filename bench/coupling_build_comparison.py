@@ -78,12 +78,11 @@ def main():
     for repeat in range(REPEATS):
         for build in ("reference", "this"):
             runs[build].append(run(build, repeat))
-    per_step = {build: {phase: sum(s["wall_time_by_phase"].get(phase, 0) for s, _ in results) / len(results) / STEPS
-                        for phase in PHASES + ["total"]}
+    mean_per_step = lambda results, seconds: sum(seconds(s) for s, _ in results) / len(results) / STEPS
+    per_step = {build: {phase: mean_per_step(results, lambda s: s["wall_time_by_phase"].get(phase, 0)) for phase in PHASES}
                 for build, results in runs.items()}
     for build, results in runs.items():
-        per_step[build]["total"] = sum(s["wall_time"] - s["wall_time_by_phase"].get("setup", 0)
-                                       for s, _ in results) / len(results) / STEPS
+        per_step[build]["total"] = mean_per_step(results, lambda s: s["wall_time"] - s["wall_time_by_phase"].get("setup", 0))
     differences = {}
     reference_rows, these_rows = runs["reference"][0][1], runs["this"][0][1]
     for column in COMPARED:

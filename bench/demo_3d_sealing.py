@@ -75,19 +75,23 @@ if EXTEND_FROM is not None:
     EARLIER_WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX.replace(f"_to{END:g}", f"_to{EXTEND_FROM:g}" if EXTEND_FROM != 0.62 else ""))
 
 
-def extend(name):
-    """Copies the run to EXTEND_FROM into WORK/name and returns its last checkpoint, and the
-    earlier run's wall time; exits with a message if that run is missing or did not complete."""
-    earlier = EARLIER_WORK / name
-    summary_file = earlier / "summary.json"
+def earlier_summary(name):
+    """The summary of the run to EXTEND_FROM; exits with a message if it is missing or did not complete."""
+    summary_file = EARLIER_WORK / name / "summary.json"
     summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
     if summary["status"] != "completed" or not summary.get("latest_checkpoint"):
-        sys.exit(f"bench/demo_3d_sealing.py --extend-from {EXTEND_FROM:g}: {earlier} holds no completed run "
+        sys.exit(f"bench/demo_3d_sealing.py --extend-from {EXTEND_FROM:g}: {EARLIER_WORK / name} holds no completed run "
                  f"(status: {summary['status']}); run the bench with --end {EXTEND_FROM:g} first")
-    checkpoint = Path(summary["latest_checkpoint"])
+    return summary
+
+
+def copy_earlier_run(name, summary):
+    """Copies the run to EXTEND_FROM into WORK/name and returns its last checkpoint there."""
     shutil.rmtree(WORK / name, ignore_errors=True)
-    shutil.copytree(earlier, WORK / name)
-    return WORK / name / "checkpoints" / checkpoint.name, summary["wall_time"]
+    shutil.copytree(EARLIER_WORK / name, WORK / name)
+    return WORK / name / "checkpoints" / Path(summary["latest_checkpoint"]).name
+
+
 SPLIT_PLANE = 1.0  # cm: across the leaflets (annulus at 0, commissures at about 1.6)
 
 
@@ -146,11 +150,12 @@ def run(n, open_pocket=False, grad_div=None):
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
     if "--table-only" in sys.argv and not study.ran_before(text, WORK, name):
         return None
-    restart, earlier_wall = (None, 0)
-    if EXTEND_FROM is not None and not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)):
-        restart, earlier_wall = extend(name)
-    elif EXTEND_FROM is not None:
-        earlier_wall = json.loads((EARLIER_WORK / name / "summary.json").read_text())["wall_time"]
+    restart, earlier_wall = None, 0
+    if EXTEND_FROM is not None:
+        earlier = earlier_summary(name)
+        earlier_wall = earlier["wall_time"]
+        if not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)):
+            restart = copy_earlier_run(name, earlier)
     summary, _, rows = study.run_scene(text, WORK, name, restart)
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0) + earlier_wall,
                pocket="blood" if open_pocket else "excluded",
