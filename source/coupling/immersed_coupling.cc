@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace valsalva::coupling
@@ -37,6 +38,23 @@ namespace valsalva::coupling
       for (; q < n; ++q)
         s0 += a[q] * b[q];
       return (s0 + s1) + (s2 + s3);
+    }
+
+    /// The weights of a 3D box cell, x fastest: w(i, j, k) = f_x(i) f_y(j) f_z(k) (t_x(i) + t_y(j)
+    /// + t_z(k)), with f = (f_x, f_y, f_z) n apiece. With the line's length a constant
+    /// (n_fixed; 0: n) the compiler unrolls the rows; Q2 cells have 4 points per line.
+    template <unsigned int n_fixed>
+    void box_weights_3d(const double *f, const std::array<std::array<double, 8>, 3> &t, const unsigned int n,
+                        double *w)
+    {
+      const unsigned int m = n_fixed != 0 ? n_fixed : n;
+      for (unsigned int kz = 0; kz < m; ++kz)
+        for (unsigned int j = 0; j < m; ++j)
+          {
+            const double f_yz = f[m + j] * f[2 * m + kz], t_yz = t[1][j] + t[2][kz];
+            for (unsigned int i = 0; i < m; ++i)
+              *w++ = f[i] * f_yz * (t[0][i] + t_yz);
+          }
     }
   } // namespace
 
@@ -225,10 +243,12 @@ namespace valsalva::coupling
   }
 
   template <int dim>
-  bool ImmersedCoupling<dim>::axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors)
+  bool ImmersedCoupling<dim>::axis_factors(const CellCandidates &c, const unsigned int l, PointLines &lines,
+                                           AxisFactors &factors) const
   {
-    const Point<dim>  &X = position(l);
-    const unsigned int n = c.axis_coordinates[0].size();
+    const Point<dim>  &X       = position(l);
+    const unsigned int n       = c.axis_coordinates[0].size();
+    const unsigned int n_slots = lines.slots.size() / dim;
     Assert(n <= 8, ExcInternalError());
     for (unsigned int d = 0; d < dim; ++d)
       {
@@ -237,14 +257,13 @@ namespace valsalva::coupling
           factors.s[d][i] = (x[i] - X[d]) / spacing_;
         // Neighbouring cells share their quadrature lines: a point meets the same line of
         // x_i in every cell of a row, so the kernel is evaluated once per point and line.
-        const unsigned int n_slots = line_cache_.size() / line_cache_next_.size();
-        LineSlot          *slots   = &line_cache_[(l * dim + d) * n_slots];
-        LineSlot          *slot    = std::find_if(slots, slots + n_slots, [&](const LineSlot &s) {
+        LineSlot *slots = &lines.slots[d * n_slots];
+        LineSlot *slot  = std::find_if(slots, slots + n_slots, [&](const LineSlot &s) {
           return s.first == x[0] && s.last == x[n - 1];
         });
         if (slot == slots + n_slots)
           {
-            slot        = slots + line_cache_next_[l * dim + d]++ % n_slots;
+            slot        = slots + lines.next[d]++ % n_slots;
             slot->first = x[0];
             slot->last  = x[n - 1];
             slot->any   = false;
@@ -319,14 +338,10 @@ namespace valsalva::coupling
       for (unsigned int j = 0; j < n; ++j)
         for (unsigned int i = 0; i < n; ++i)
           *w++ = f[i] * f[n + j] * (t[0][i] + t[1][j]);
+    else if (n == 4)
+      box_weights_3d<4>(f, t, n, w);
     else
-      for (unsigned int kz = 0; kz < n; ++kz)
-        for (unsigned int j = 0; j < n; ++j)
-          {
-            const double f_yz = f[n + j] * f[2 * n + kz], t_yz = t[1][j] + t[2][kz];
-            for (unsigned int i = 0; i < n; ++i)
-              *w++ = f[i] * f_yz * (t[0][i] + t_yz);
-          }
+      box_weights_3d<0>(f, t, n, w);
   }
 
   template <int dim>
@@ -344,6 +359,83 @@ namespace valsalva::coupling
       for (const unsigned int l : c.points)
         if (curved_cell_weights(values, l, W))
           visit(l, W);
+  }
+
+  template <int dim>
+  void ImmersedCoupling<dim>::add_box_cell_moments(std::vector<double> &moments)
+  {
+    // Point by point (each point's line cache then stays in the first-level cache; cell by cell
+    // it was a table of all points' lines, tens of MB, met in random order), and for each point
+    // its box cells in candidate order, as before: the reached lists and the moments' sums
+    // come out in the same order.
+    const unsigned int        n     = touched_.size();
+    const unsigned int        width = 1 + dim + dim * dim;
+    std::vector<unsigned int> first_cell(n + 1, 0), cells;
+    for (const auto &c : candidates_)
+      if (is_box(c))
+        for (const unsigned int l : c.points)
+          ++first_cell[l + 1];
+    std::partial_sum(first_cell.begin(), first_cell.end(), first_cell.begin());
+    cells.resize(first_cell[n]);
+    std::vector<unsigned int> filled(first_cell.begin(), first_cell.end() - 1);
+    for (unsigned int k = 0; k < candidates_.size(); ++k)
+      if (auto &c = candidates_[k]; is_box(c))
+        {
+          c.reached.clear();
+          c.reached_factors.clear();
+          for (const unsigned int l : c.points)
+            cells[filled[l]++] = k;
+        }
+    PointLines  lines;
+    AxisFactors factors;
+    for (unsigned int l = 0; l < n; ++l)
+      {
+        lines.slots.assign(dim * n_line_slots(), LineSlot());
+        lines.next.fill(0);
+        double *m = &moments[l * width];
+        for (unsigned int i = first_cell[l]; i < first_cell[l + 1]; ++i)
+          {
+            // A box: each moment is a product of 1D sums, sum_q K y^a = prod_d sum_i f_di s_di^a_d.
+            CellCandidates &c = candidates_[cells[i]];
+            if (!axis_factors(c, l, lines, factors))
+              continue;
+            const unsigned int n_axis = c.axis_coordinates[0].size();
+            c.reached.push_back(l);
+            for (unsigned int d = 0; d < dim; ++d)
+              c.reached_factors.insert(c.reached_factors.end(), factors.f[d].begin(), factors.f[d].begin() + n_axis);
+            std::array<std::array<double, 3>, dim> sums{}; // sum_i f s^k, k = 0, 1, 2
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int j = 0; j < n_axis; ++j)
+                {
+                  const double f = factors.f[d][j], s = factors.s[d][j];
+                  sums[d][0] += f;
+                  sums[d][1] += f * s;
+                  sums[d][2] += f * s * s;
+                }
+            // The moment with powers k_d along the axes.
+            auto moment = [&](const std::array<unsigned int, dim> &k) {
+              double product = 1;
+              for (unsigned int d = 0; d < dim; ++d)
+                product *= sums[d][k[d]];
+              return product;
+            };
+            std::array<unsigned int, dim> k{};
+            m[0] += moment(k);
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                k.fill(0);
+                k[a] = 1;
+                m[1 + a] += moment(k);
+                for (unsigned int b = 0; b < dim; ++b)
+                  {
+                    k.fill(0);
+                    k[a] += 1;
+                    k[b] += 1;
+                    m[1 + dim + a * dim + b] += moment(k);
+                  }
+              }
+          }
+      }
   }
 
   template <int dim>
@@ -417,61 +509,12 @@ namespace valsalva::coupling
     const QGauss<dim>   quadrature = kernel_quadrature();
     FEValues<dim>       fe_values(fluid_mapping_, fluid_dofs_.get_fe(), quadrature,
                                   update_quadrature_points | update_JxW_values);
+    add_box_cell_moments(moments);
     std::vector<double> K;
-    AxisFactors         factors;
-    line_cache_.assign(n * dim * n_line_slots(), LineSlot());
-    line_cache_next_.assign(n * dim, 0);
     for (auto &c : candidates_)
       {
         if (is_box(c))
-          {
-            // A box: each moment is a product of 1D sums, sum_q K y^a = prod_d sum_i f_di s_di^a_d.
-            const unsigned int n_axis = c.axis_coordinates[0].size();
-            c.reached.clear();
-            c.reached_factors.clear();
-            for (const unsigned int l : c.points)
-              {
-                if (!axis_factors(c, l, factors))
-                  continue;
-                c.reached.push_back(l);
-                for (unsigned int d = 0; d < dim; ++d)
-                  c.reached_factors.insert(c.reached_factors.end(), factors.f[d].begin(),
-                                           factors.f[d].begin() + n_axis);
-                std::array<std::array<double, 3>, dim> sums{}; // sum_i f s^k, k = 0, 1, 2
-                for (unsigned int d = 0; d < dim; ++d)
-                  for (unsigned int i = 0; i < c.axis_coordinates[d].size(); ++i)
-                    {
-                      const double f = factors.f[d][i], s = factors.s[d][i];
-                      sums[d][0] += f;
-                      sums[d][1] += f * s;
-                      sums[d][2] += f * s * s;
-                    }
-                // The moment with powers k_d along the axes.
-                auto moment = [&](const std::array<unsigned int, dim> &k) {
-                  double product = 1;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    product *= sums[d][k[d]];
-                  return product;
-                };
-                double                       *m = &moments[l * width];
-                std::array<unsigned int, dim> k{};
-                m[0] += moment(k);
-                for (unsigned int i = 0; i < dim; ++i)
-                  {
-                    k.fill(0);
-                    k[i] = 1;
-                    m[1 + i] += moment(k);
-                    for (unsigned int j = 0; j < dim; ++j)
-                      {
-                        k.fill(0);
-                        k[i] += 1;
-                        k[j] += 1;
-                        m[1 + dim + i * dim + j] += moment(k);
-                      }
-                  }
-              }
-            continue;
-          }
+          continue;
         fe_values.reinit(c.cell);
         for (const unsigned int l : c.points)
           {
@@ -495,8 +538,6 @@ namespace valsalva::coupling
             }
           }
       }
-    std::vector<LineSlot>().swap(line_cache_); // the line cache serves one call: free it
-    std::vector<unsigned int>().swap(line_cache_next_);
     // The owners solve for their points' corrections and send them to the ranks touching them.
     const std::vector<double> owned_moments = exchange_.sum_at_owners(moments, width);
     check_every_point_reached(owned_moments, width);

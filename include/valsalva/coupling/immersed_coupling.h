@@ -143,9 +143,6 @@ namespace valsalva::coupling
     void compute_weights();
     /// Finds the axis coordinates of the box cells among the candidates.
     void find_box_cells();
-    /// The axis factors of point @p l on the box cell @p c; false if the kernel misses the cell.
-    bool axis_factors(const CellCandidates &c, const unsigned int l, AxisFactors &factors);
-
     /// A point's 1D kernel factors on one quadrature line (x_0 .. x_n-1) of box cells.
     struct LineSlot
     {
@@ -153,8 +150,21 @@ namespace valsalva::coupling
       bool                  any   = false;
       std::array<double, 8> f{};
     };
+    /// The lines one point met on the box cells so far: n_line_slots() per axis (axis d's from
+    /// d n_line_slots()), replaced round-robin (next[d]).
+    struct PointLines
+    {
+      std::vector<LineSlot>          slots;
+      std::array<unsigned int, dim> next{};
+    };
     /// Lines kept per point and axis: as many as cells a candidate's reach meets along an axis.
     unsigned int n_line_slots() const;
+    /// The axis factors of point @p l on the box cell @p c (@p lines: the point's, as met on the
+    /// cells before); false if the kernel misses the cell.
+    bool axis_factors(const CellCandidates &c, const unsigned int l, PointLines &lines, AxisFactors &factors) const;
+    /// Box cells: finds each one's reached points and their factors, and adds each point's
+    /// kernel moments over them to @p moments (1 + dim + dim^2 per point, as compute_weights()).
+    void add_box_cell_moments(std::vector<double> &moments);
     /// delta(x_q - X_l) JxW_q at the quadrature points of a candidate cell that is not a box
     /// (@p values reinit on it) into @p K; false if all are zero (the point's kernel does not
     /// reach the cell). Box cells take the axis factors instead.
@@ -199,8 +209,6 @@ namespace valsalva::coupling
     unsigned int                    n_searches_   = 0;
     unsigned int                    most_received_ = 0, most_touched_ = 0;
     /// Kernels: a_l and b_l of the linear moment correction; variational: 1 / (cells holding l).
-    std::vector<LineSlot>               line_cache_;      ///< n_line_slots() per point and axis, in compute_weights()
-    std::vector<unsigned int>           line_cache_next_; ///< the slot to replace next
     std::vector<double>                 correction_a_;
     std::vector<dealii::Tensor<1, dim>> correction_b_;
   };
