@@ -8,7 +8,9 @@ study's, 2 ranks, one run at a time.
 
 For each grid: the backflow volume of the window, the backflow over its last 5 ms (the leak
 through the closed valve once the leaflets have stopped moving: their speed is reported), and
-that rate times a 0.5 s diastole, against the goal of under 1 ml per beat. Where the backflow
+that rate times a 0.5 s diastole, against the goal of under 1 ml per beat; the settled backflow from 0.64 s
+(the mean once the leaflets no longer sweep), also in 10 ms pieces when the window runs 20 ms
+or more past 0.64 s (the leaflets rock, and leak in bursts). Where the backflow
 passes at the end: the flux through the plane z = 1 cm (across the leaflets) split into the
 lumen, the wall's band and the pocket outside it: what passes in the pocket bypasses the valve
 and crosses the wall below the leaflets. --open-pocket also
@@ -45,6 +47,7 @@ START, TAIL = 0.60, 0.005
 # The leaflets take about 40 ms to stop sweeping under the load; after that they still rock
 # (periods of 10-20 ms), so the leak is the mean backflow from START + SETTLE to the end.
 SETTLE = 0.04
+WINDOW = 0.01  # s: the settled backflow is also listed in pieces this long
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
 END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0.62
 # Under the full load the Driessen leaflets stiffen, and their thin-wall step limit falls below
@@ -166,8 +169,8 @@ def run(n, open_pocket=False, grad_div=None):
     t = [float(r["time"]) for r in rows]
     q = [float(r["Q_in"]) for r in rows]
     dp = [float(r["P_out"]) - float(r["P_in"]) for r in rows]
-    def mean_backflow(since):
-        steps = [i for i in range(1, len(t)) if t[i] >= since - 1e-12]
+    def mean_backflow(since, until=END):
+        steps = [i for i in range(1, len(t)) if since - 1e-12 <= t[i] <= until + 1e-12]
         return -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in steps) / (t[steps[-1]] - t[steps[0] - 1])
 
     tail = [i for i in range(1, len(t)) if t[i] >= END - TAIL - 1e-12]
@@ -179,6 +182,11 @@ def run(n, open_pocket=False, grad_div=None):
                pressure_difference=sum(dp[i] for i in tail) / len(tail), peak_backflow=-min(q),
                displacement=leaflet("_max_displacement"), leaflet_speed=leaflet("_max_velocity"),
                split=flux_split(WORK / name))
+    # The settled window's backflow in WINDOW-long pieces: the rocking's bursts and the leak between them.
+    pieces = int(round((END - START - SETTLE) / WINDOW))
+    if pieces >= 2:
+        row["windows"] = [mean_backflow(START + SETTLE + k * WINDOW + 1e-9, START + SETTLE + (k + 1) * WINDOW)
+                          for k in range(pieces)]
     return row
 
 
@@ -220,6 +228,11 @@ def main():
                      + f"{r['displacement']:.3f} | {r['leaflet_speed']:.0f} | {split['total']:.1f} | {split['lumen']:.1f} | "
                      f"{split['band']:.1f} | {split['pocket']:.1f} |")
     lines.append("")
+    for r in rows:
+        if r.get("windows"):
+            lines.append(f"n = {r['n']}, grad-div {r['grad_div']:g}: mean backflow (ml/s) in {WINDOW * 1000:.0f} ms windows "
+                         f"from {START + SETTLE:g} s: " + ", ".join(f"{w:.2f}" for w in r["windows"]) + ".")
+            lines.append("")
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
     out.write_text("\n".join(lines))
     print("\n".join(lines))
