@@ -56,6 +56,44 @@ namespace valsalva::coupling
               *w++ = f[i] * f_yz * (t[0][i] + t_yz);
           }
     }
+
+    /// m += the moments 1, s, s s^T of a kernel that is a product of 1D factors f[d][i] at the
+    /// offsets s[d][i] (n per axis): each is a product of 1D sums, prod_d sum_i f_di s_di^k_d.
+    template <int dim>
+    void add_separable_moments(const std::array<std::array<double, 8>, dim> &f,
+                               const std::array<std::array<double, 8>, dim> &s, const unsigned int n, double *m)
+    {
+      std::array<std::array<double, 3>, dim> sums{}; // sum_i f s^k, k = 0, 1, 2
+      for (unsigned int d = 0; d < dim; ++d)
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            sums[d][0] += f[d][i];
+            sums[d][1] += f[d][i] * s[d][i];
+            sums[d][2] += f[d][i] * s[d][i] * s[d][i];
+          }
+      // The moment with powers k_d along the axes.
+      auto moment = [&](const std::array<unsigned int, dim> &k) {
+        double product = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          product *= sums[d][k[d]];
+        return product;
+      };
+      std::array<unsigned int, dim> k{};
+      m[0] += moment(k);
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          k.fill(0);
+          k[a] = 1;
+          m[1 + a] += moment(k);
+          for (unsigned int b = 0; b < dim; ++b)
+            {
+              k.fill(0);
+              k[a] += 1;
+              k[b] += 1;
+              m[1 + dim + a * dim + b] += moment(k);
+            }
+        }
+    }
   } // namespace
 
   void CouplingParameters::declare_parameters(ParameterHandler &prm)
@@ -395,7 +433,6 @@ namespace valsalva::coupling
         double *m = &moments[l * width];
         for (unsigned int i = first_cell[l]; i < first_cell[l + 1]; ++i)
           {
-            // A box: each moment is a product of 1D sums, sum_q K y^a = prod_d sum_i f_di s_di^a_d.
             CellCandidates &c = candidates_[cells[i]];
             if (!axis_factors(c, l, lines, factors))
               continue;
@@ -403,37 +440,7 @@ namespace valsalva::coupling
             c.reached.push_back(l);
             for (unsigned int d = 0; d < dim; ++d)
               c.reached_factors.insert(c.reached_factors.end(), factors.f[d].begin(), factors.f[d].begin() + n_axis);
-            std::array<std::array<double, 3>, dim> sums{}; // sum_i f s^k, k = 0, 1, 2
-            for (unsigned int d = 0; d < dim; ++d)
-              for (unsigned int j = 0; j < n_axis; ++j)
-                {
-                  const double f = factors.f[d][j], s = factors.s[d][j];
-                  sums[d][0] += f;
-                  sums[d][1] += f * s;
-                  sums[d][2] += f * s * s;
-                }
-            // The moment with powers k_d along the axes.
-            auto moment = [&](const std::array<unsigned int, dim> &k) {
-              double product = 1;
-              for (unsigned int d = 0; d < dim; ++d)
-                product *= sums[d][k[d]];
-              return product;
-            };
-            std::array<unsigned int, dim> k{};
-            m[0] += moment(k);
-            for (unsigned int a = 0; a < dim; ++a)
-              {
-                k.fill(0);
-                k[a] = 1;
-                m[1 + a] += moment(k);
-                for (unsigned int b = 0; b < dim; ++b)
-                  {
-                    k.fill(0);
-                    k[a] += 1;
-                    k[b] += 1;
-                    m[1 + dim + a * dim + b] += moment(k);
-                  }
-              }
+            add_separable_moments<dim>(factors.f, factors.s, n_axis, m);
           }
       }
   }
