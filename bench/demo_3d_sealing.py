@@ -10,7 +10,10 @@ For each grid: the backflow volume of the window, the backflow over its last 5 m
 through the closed valve once the leaflets have stopped moving: their speed is reported), and
 that rate times a 0.5 s diastole, against the goal of under 1 ml per beat; the settled backflow from 0.64 s
 (the mean once the leaflets no longer sweep), also in 10 ms pieces when the window runs 20 ms
-or more past 0.64 s (the leaflets rock, and leak in bursts). Where the backflow
+or more past 0.64 s (the leaflets rock, and leak in bursts), and from the leaflets' first output
+after 0.64 s to their last, that backflow less what the leaflets' own motion pushed out of the
+inlet (as the load changes they bulge toward the LV or back; a rough estimate, leaflet_sweep).
+Where the backflow
 passes at the end: the flux through the plane z = 1 cm (across the leaflets) split into the
 lumen, the wall's band and the pocket outside it: what passes in the pocket bypasses the valve
 and crosses the wall below the leaflets. --open-pocket also
@@ -37,6 +40,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial import ConvexHull
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import demo_3d_accuracy as study  # noqa: E402
@@ -139,6 +143,29 @@ def flux_split(folder, z0=SPLIT_PLANE):
                 band=flux[~lumen & ~pocket].sum())
 
 
+def leaflet_sweep(folder, since):
+    """How much blood the leaflets push toward the aorta between their first output at or after
+    `since` and their last: (t0, t1, ml), negative when they bulge further toward the LV (which
+    the inlet reads as backflow without any passing the valve). A rough estimate: the mean change
+    of the axial displacement over the output's points (one set per cell, so cell-weighted) times
+    the area of the three leaflets' deformed projection on the annulus plane."""
+    outputs = {}
+    for k in (1, 2, 3):
+        pvd = (folder / f"leaflet-{k}.pvd").read_text()
+        outputs[k] = [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
+    times = [t for t, _ in outputs[1] if t >= since - 1e-9]
+    if len(times) < 2:
+        return None
+    shift, projection = [], []
+    for k in (1, 2, 3):
+        first, last = (vtu.read(str(folder / name).replace(".pvtu", ".*.vtu")) for t, name in outputs[k]
+                       if t in (times[0], times[-1]))
+        shift.append((last["displacement"][:, 2] - first["displacement"][:, 2]).mean())
+        projection.append(last["points"][:, :2] + last["displacement"][:, :2])
+    area = ConvexHull(np.vstack(projection)).volume
+    return times[0], times[-1], area * float(np.mean(shift))
+
+
 def run(n, open_pocket=False, grad_div=None):
     dt = TIME_STEPS[n]
     text = study.scene(n, dt, start=START, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL)
@@ -187,6 +214,14 @@ def run(n, open_pocket=False, grad_div=None):
     if pieces >= 2:
         row["windows"] = [mean_backflow(START + SETTLE + k * WINDOW + 1e-9, START + SETTLE + (k + 1) * WINDOW)
                           for k in range(pieces)]
+    # Over the settled window the inlet's backflow is the leak plus what the leaflets' bulging
+    # toward the LV pushes out; less that, the leak itself.
+    sweep = leaflet_sweep(WORK / name, START + SETTLE)
+    if sweep is not None:
+        t0, t1, toward_aorta = sweep
+        backflow = mean_backflow(t0 + 1e-9, t1) * (t1 - t0)
+        row["sweep"] = dict(t0=t0, t1=t1, backflow=backflow, toward_aorta=toward_aorta,
+                            leak_rate=(backflow + toward_aorta) / (t1 - t0))
     return row
 
 
@@ -232,6 +267,15 @@ def main():
         if r.get("windows"):
             lines.append(f"n = {r['n']}, grad-div {r['grad_div']:g}: mean backflow (ml/s) in {WINDOW * 1000:.0f} ms windows "
                          f"from {START + SETTLE:g} s: " + ", ".join(f"{w:.2f}" for w in r["windows"]) + ".")
+            lines.append("")
+        if r.get("sweep"):
+            w = r["sweep"]
+            lines.append(f"n = {r['n']}, grad-div {r['grad_div']:g}, from the leaflets' output at {w['t0']:g} s to "
+                         f"{w['t1']:g} s: {w['backflow']:.3f} ml backflow at the inlet; the leaflets moved "
+                         f"{abs(w['toward_aorta']):.3f} ml toward the {'aorta' if w['toward_aorta'] > 0 else 'LV'} "
+                         "(mean axial displacement change times their projected area; rough); the leak, that "
+                         f"backflow {'plus' if w['toward_aorta'] > 0 else 'less'} the leaflets' share: "
+                         f"{w['leak_rate']:.2f} ml/s, **{w['leak_rate'] * DIASTOLE:.2f} ml per diastole** at that rate.")
             lines.append("")
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
     out.write_text("\n".join(lines))
