@@ -92,6 +92,13 @@ def earlier_summary(name):
     return summary
 
 
+def total_wall_time(folder, summary):
+    """A run's wall time with that of the runs it extends (an extended run writes the sum to
+    total_wall_time.txt in its folder, so that an extension of an extension counts every part)."""
+    total = folder / "total_wall_time.txt"
+    return float(total.read_text()) if total.exists() else summary["wall_time"]
+
+
 def copy_earlier_run(name, summary):
     """Copies the run to EXTEND_FROM into WORK/name and returns its last checkpoint there."""
     shutil.rmtree(WORK / name, ignore_errors=True)
@@ -183,10 +190,12 @@ def run(n, open_pocket=False, grad_div=None):
     restart, earlier_wall = None, 0
     if EXTEND_FROM is not None:
         earlier = earlier_summary(name)
-        earlier_wall = earlier["wall_time"]
+        earlier_wall = total_wall_time(EARLIER_WORK / name, earlier)
         if not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)):
             restart = copy_earlier_run(name, earlier)
     summary, _, rows = study.run_scene(text, WORK, name, restart)
+    if EXTEND_FROM is not None and "wall_time" in summary:
+        (WORK / name / "total_wall_time.txt").write_text(f"{summary['wall_time'] + earlier_wall}\n")
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0) + earlier_wall,
                pocket="blood" if open_pocket else "excluded",
                grad_div=float(re.search(r"set Grad-div stabilization *= *(\S+)", text).group(1)))
