@@ -424,11 +424,12 @@ namespace valsalva::coupling
           for (const unsigned int l : c.points)
             cells[filled[l]++] = k;
         }
-    PointLines  lines;
-    AxisFactors factors;
+    const unsigned int n_slots = dim * n_line_slots();
+    PointLines         lines;
+    AxisFactors        factors;
     for (unsigned int l = 0; l < n; ++l)
       {
-        lines.slots.assign(dim * n_line_slots(), LineSlot());
+        lines.slots.assign(n_slots, LineSlot());
         lines.next.fill(0);
         double *m = &moments[l * width];
         for (unsigned int i = first_cell[l]; i < first_cell[l + 1]; ++i)
