@@ -194,9 +194,10 @@ def run(n, open_pocket=False, grad_div=None):
         if not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)):
             restart = copy_earlier_run(name, earlier)
     summary, _, rows = study.run_scene(text, WORK, name, restart)
+    wall = summary.get("wall_time", 0) + earlier_wall
     if EXTEND_FROM is not None and "wall_time" in summary:
-        (WORK / name / "total_wall_time.txt").write_text(f"{summary['wall_time'] + earlier_wall}\n")
-    row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=summary.get("wall_time", 0) + earlier_wall,
+        (WORK / name / "total_wall_time.txt").write_text(f"{wall}\n")
+    row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=wall,
                pocket="blood" if open_pocket else "excluded",
                grad_div=float(re.search(r"set Grad-div stabilization *= *(\S+)", text).group(1)))
     if summary["status"] != "completed":
