@@ -16,7 +16,9 @@ from pathlib import Path
 
 REFERENCE_DRAG = 5.57953523384
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--quick",))
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_2d1"
 

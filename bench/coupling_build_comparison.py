@@ -25,8 +25,11 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from study_tools import check_options, with_grad_div  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__, values={"--reference": str, "--steps": int, "--repeats": int})
+# demo_3d_accuracy reads its options at import: after the check.
 import demo_3d_accuracy as study  # noqa: E402
-from study_tools import with_grad_div  # noqa: E402
 
 if "--reference" not in sys.argv:
     sys.exit(__doc__)

@@ -19,7 +19,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import executable, short_variant  # noqa: E402
+from study_tools import check_options, executable, short_variant  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__)
 
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_coupling_cost"

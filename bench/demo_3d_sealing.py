@@ -43,8 +43,14 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from study_tools import check_options, flow_volumes, numbers, with_grad_div, without_excluded_region  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only"),
+                  values={"--grids": numbers(int), "--leaflet-kernel": ("variational", "IB_3", "IB_4", "IB_6"),
+                          "--end": float, "--dt": float, "--grad-div": numbers(float),
+                          "--leaflet-points": ("nodes", "quadrature"), "--extend-from": float})
+# demo_3d_accuracy reads its options at import: after the check.
 import demo_3d_accuracy as study  # noqa: E402
-from study_tools import flow_volumes, with_grad_div, without_excluded_region  # noqa: E402
 import vtu  # noqa: E402
 
 START, TAIL = 0.60, 0.005

@@ -18,7 +18,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--quick", "--reuse"), values={"--set": ("fresh", "fixed 0 mmHg", "fixed 4 mmHg")})
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_leaflet"
 

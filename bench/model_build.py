@@ -31,7 +31,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+if __name__ == "__main__":
+    check_options(__doc__)
 MODEL = executable("valsalva-model")
 WORK = ROOT / "output" / "bench_model"
 # The phantom's analytic diameters: annulus (circle), sinuses (max over z of r(z,0) + r(z,pi),

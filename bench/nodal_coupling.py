@@ -28,7 +28,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import executable, flow_volumes  # noqa: E402
+from study_tools import check_options, executable, flow_volumes  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse",))
 
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_nodal_coupling"

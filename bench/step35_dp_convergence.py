@@ -21,6 +21,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
+from study_tools import check_options  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__)
 import step35_side_by_side as side  # noqa: E402
 
 END = 0.6

@@ -32,7 +32,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--quick",))
 VALSALVA = executable("valsalva")
 STEP35_SOURCE = Path("/usr/share/doc/libdeal.ii-doc/examples/step-35")
 STEP35_BUILD = ROOT / "build" / "bench" / "step-35"

@@ -1,7 +1,9 @@
 """Helpers shared by the benches: the executables, a scene's short variant, the root scene without
-its excluded region or with another grad-div, flow volumes, the closing volume, and the error-against-time plot."""
+its excluded region or with another grad-div, flow volumes, the closing volume, the error-against-time plot,
+and the check of a bench's command line."""
 import os
 import re
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -13,6 +15,55 @@ def executable(name):
     VALSALVA_BINARY (or VALSALVA_MODEL_BINARY) names: a copy of a build, so that a long bench
     can go on while the tree is rebuilt."""
     return Path(os.environ.get(BINARY_VARIABLES[name], ROOT / "build" / "app" / name))
+
+
+def numbers(kind):
+    """A parser of a comma-separated list of kind (int or float) values, such as 8,12,16."""
+    def parse(text):
+        return [kind(x) for x in text.split(",")]
+    parse.what = f"a comma-separated list of {'integers' if kind is int else 'numbers'}"
+    return parse
+
+
+VALUE_KINDS = {int: "an integer", float: "a number", str: "a value"}
+
+
+def check_options(doc, flags=(), values=None):
+    """Checks the bench's command line before it starts any run: with -h or --help prints doc (the
+    bench's docstring, its usage) and exits; exits with a message that names the argument when it is
+    not one of flags (options alone) or values (option -> int, float, str, numbers(kind), or a tuple
+    of the valid words), or when an option of values lacks its value or the value does not parse.
+    The benches read sys.argv by hand: without this a mistyped option would be ignored and hours of
+    runs started with the defaults."""
+    values = values or {}
+    script = f"bench/{Path(sys.argv[0]).name}"
+    arguments = sys.argv[1:]
+    if "-h" in arguments or "--help" in arguments:
+        print(doc.strip())
+        sys.exit(0)
+    options = " ".join(sorted(list(flags) + [f"{v} VALUE" for v in values])) or "no options"
+    index = 0
+    while index < len(arguments):
+        argument = arguments[index]
+        if argument in flags:
+            index += 1
+            continue
+        if argument not in values:
+            sys.exit(f"{script}: unknown argument '{argument}'; it takes {options} (--help shows what they do)")
+        kind = values[argument]
+        if index + 1 == len(arguments) or arguments[index + 1].startswith("--"):
+            sys.exit(f"{script}: {argument} needs a value ({script} --help)")
+        value = arguments[index + 1]
+        if isinstance(kind, tuple):
+            if value not in kind:
+                sys.exit(f"{script}: {argument} {value}: expected one of {', '.join(kind)}")
+        else:
+            try:
+                kind(value)
+            except ValueError:
+                what = getattr(kind, "what", VALUE_KINDS.get(kind, "a valid value"))
+                sys.exit(f"{script}: {argument} {value}: expected {what}")
+        index += 2
 
 
 def short_variant(text, output_directory, end_time, edits=()):

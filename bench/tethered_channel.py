@@ -20,7 +20,9 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse",))
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_tethered_channel"
 U_MAX = 10.0

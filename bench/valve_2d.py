@@ -23,7 +23,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH  # noqa: E402
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import executable, closing_volume  # noqa: E402
+from study_tools import check_options, closing_volume, executable  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse",), values={"--ranks": int})
 
 OUTPUT = ROOT / "output" / "valve_2d"
 CYCLE = 0.8  # s, the scene's Circulation/Cycle duration

@@ -24,7 +24,9 @@ sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import executable, flow_volumes, plot_differences_against_time  # noqa: E402
+from study_tools import check_options, executable, flow_volumes, plot_differences_against_time  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse",), values={"--jobs": int})
 
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_valve_2d_accuracy"

@@ -18,7 +18,9 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse",), values={"--jobs": int})
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 

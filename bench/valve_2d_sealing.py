@@ -22,6 +22,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 sys.path.insert(0, str(ROOT / "bench"))
+from study_tools import check_options  # noqa: E402
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse",), values={"--jobs": int})
 from valve_2d_designs import mean_backflow, run_all, run_scene, status_text  # noqa: E402
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 

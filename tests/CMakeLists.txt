@@ -6,3 +6,6 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 foreach(_folder base fluid scene circulation structure coupling checkpoint image)
   add_subdirectory(${_folder})
 endforeach()
+
+# The benches' command-line check, with Debian's python (the benches' interpreter).
+add_test(NAME bench/check_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_options.py)
