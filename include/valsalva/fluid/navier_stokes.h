@@ -14,6 +14,7 @@
  * S^{-1} = (mu + gamma) M_p^{-1} + (alpha rho / dt) L_p^{-1} of the Schur complement, so that
  * iteration counts stay bounded as h and dt shrink.
  */
+#include <valsalva/fluid/block_preconditioner.h>
 #include <valsalva/fluid/boundary_conditions.h>
 #include <valsalva/fluid/cell_geometry.h>
 #include <valsalva/fluid/cell_terms.h>
@@ -39,9 +40,6 @@
 
 namespace valsalva::fluid
 {
-  using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
-  using BlockMatrix = dealii::TrilinosWrappers::BlockSparseMatrix;
-
   struct FluidParameters
   {
     bool         stokes          = false; ///< Model = stokes: no convection
@@ -82,19 +80,6 @@ namespace valsalva::fluid
     double       residual             = 0; ///< final |b - A(u) u| / |b| on unconstrained rows
     bool         converged            = false;
   };
-
-  class VelocityBlockPreconditioner;
-
-  /// How the block preconditioner inverts the velocity block, from the cheapest to the most robust
-  /// iterative method, then the exact one.
-  enum class VelocityBlockMethod
-  {
-    ilu,                ///< one ILU(0) sweep
-    amg,                ///< one AMG V-cycle, ILU(0) smoothing
-    amg_exact_smoother, ///< one AMG V-cycle, exact LU of each rank's block as smoother
-    direct              ///< sparse LU of the whole block
-  };
-  std::string to_string(VelocityBlockMethod method);
 
   template <int dim>
   class NavierStokes
