@@ -21,7 +21,8 @@ runs each grid without the scene's Fluid/Excluded region (the pocket between wal
 then holds blood, open to the outlet): the model before 21 December 2026. Writes
 doc/demo-3d-sealing.md (with --end, --dt or --leaflet-kernel: doc/demo-3d-sealing-to0.68.md and the like).
 --table-only (implies --reuse) starts no run: it tabulates those of the given grids and values that
-completed, so that runs made by separate invocations share one table.
+completed, so that runs made by separate invocations share one table. A rewrite keeps what follows
+the line "<!-- notes: kept when the bench rewrites this file -->" in the earlier report.
 --extend-from T: each run resumes from the last checkpoint of the same run to --end T (this
 bench's folder for that end, which must have completed: a run writes a checkpoint at its end)
 and goes on to --end; its timeseries holds the whole window, and the wall time is both parts'.
@@ -58,6 +59,7 @@ START, TAIL = 0.60, 0.005
 # (periods of 10-20 ms), so the leak is the mean backflow from START + SETTLE to the end.
 SETTLE = 0.04
 WINDOW = 0.01  # s: the settled backflow is also listed in pieces this long
+NOTES_MARKER = "<!-- notes: kept when the bench rewrites this file -->"
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
 END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0.62
 # Under the full load the Driessen leaflets stiffen, and their thin-wall step limit falls below
@@ -294,6 +296,9 @@ def main():
                          f"{w['leak_rate']:.2f} ml/s, **{w['leak_rate'] * DIASTOLE:.2f} ml per diastole** at that rate.")
             lines.append("")
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
+    # What a user wrote below the marker (when and how a run was made) outlives a rewrite.
+    if out.exists() and NOTES_MARKER in out.read_text():
+        lines += [NOTES_MARKER + out.read_text().split(NOTES_MARKER, 1)[1].rstrip("\n"), ""]
     out.write_text("\n".join(lines))
     print("\n".join(lines))
 
