@@ -13,6 +13,8 @@ that rate times a 0.5 s diastole, against the goal of under 1 ml per beat; the s
 or more past 0.64 s (the leaflets rock, and leak in bursts), and from the leaflets' first output
 after 0.64 s to their last, that backflow less what the leaflets' own motion pushed out of the
 inlet (as the load changes they bulge toward the LV or back; a rough estimate, leaflet_sweep).
+A window that runs past the valve's opening (the LV pressure above the aortic one, from about
+0.85 s) has these figures up to the opening.
 Where the backflow
 passes at the end: the flux through the plane z = 1 cm (across the leaflets) split into the
 lumen, the wall's band and the pocket outside it: what passes in the pocket bypasses the valve
@@ -158,9 +160,9 @@ def flux_split(folder, z0=SPLIT_PLANE):
                 band=flux[~lumen & ~pocket].sum())
 
 
-def leaflet_sweep(folder, since):
+def leaflet_sweep(folder, since, until):
     """How much blood the leaflets push toward the aorta between their first output at or after
-    `since` and their last: (t0, t1, ml), negative when they bulge further toward the LV (which
+    `since` and their last at or before `until`: (t0, t1, ml), negative when they bulge further toward the LV (which
     the inlet reads as backflow without any passing the valve). A rough estimate: the mean change
     of the axial displacement over the output's points (one set per cell, so cell-weighted) times
     the area of the three leaflets' deformed projection on the annulus plane."""
@@ -168,7 +170,7 @@ def leaflet_sweep(folder, since):
     for k in (1, 2, 3):
         pvd = (folder / f"leaflet-{k}.pvd").read_text()
         outputs[k] = [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
-    times = [t for t, _ in outputs[1] if t >= since - 1e-9]
+    times = [t for t, _ in outputs[1] if since - 1e-9 <= t <= until + 1e-9]
     if len(times) < 2:
         return None
     shift, projection = [], []
@@ -214,27 +216,33 @@ def run(n, open_pocket=False, grad_div=None):
     t = [float(r["time"]) for r in rows]
     q = [float(r["Q_in"]) for r in rows]
     dp = [float(r["P_out"]) - float(r["P_in"]) for r in rows]
-    def mean_backflow(since, until=END):
+    # The valve is loaded closed until the LV pressure rises past the aortic one (isovolumetric
+    # contraction, from 0.80 s of the 0.8 s beat): the leak figures stop there, at closed_end.
+    last = next((i for i in range(len(t)) if t[i] > START + SETTLE and dp[i] <= 0), len(t) - 1)
+    closed_end = t[last]
+    t, q, dp, closed_rows = t[:last + 1], q[:last + 1], dp[:last + 1], rows[:last + 1]
+
+    def mean_backflow(since, until=closed_end):
         steps = [i for i in range(1, len(t)) if since - 1e-12 <= t[i] <= until + 1e-12]
         return -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1]) for i in steps) / (t[steps[-1]] - t[steps[0] - 1])
 
-    tail = [i for i in range(1, len(t)) if t[i] >= END - TAIL - 1e-12]
-    leak_rate = mean_backflow(END - TAIL)
-    settled_rate = mean_backflow(START + SETTLE) if END > START + SETTLE + 2 * TAIL else None
+    tail = [i for i in range(1, len(t)) if t[i] >= closed_end - TAIL - 1e-12]
+    leak_rate = mean_backflow(closed_end - TAIL)
+    settled_rate = mean_backflow(START + SETTLE) if closed_end > START + SETTLE + 2 * TAIL else None
     _, backward = flow_volumes(t, q)
-    leaflet = lambda quantity: max(float(rows[-1][k]) for k in rows[0] if k.startswith("leaflet-") and k.endswith(quantity))
+    leaflet = lambda quantity: max(float(closed_rows[-1][k]) for k in rows[0] if k.startswith("leaflet-") and k.endswith(quantity))
     row.update(backward=backward, leak_rate=leak_rate, per_diastole=leak_rate * DIASTOLE, settled_rate=settled_rate,
                pressure_difference=sum(dp[i] for i in tail) / len(tail), peak_backflow=-min(q),
                displacement=leaflet("_max_displacement"), leaflet_speed=leaflet("_max_velocity"),
-               split=flux_split(WORK / name))
+               split=flux_split(WORK / name), closed_end=closed_end, opened=closed_end < END - 1e-9)
     # The settled window's backflow in WINDOW-long pieces: the rocking's bursts and the leak between them.
-    pieces = int(round((END - START - SETTLE) / WINDOW))
+    pieces = int((closed_end - START - SETTLE + 1e-9) // WINDOW)
     if pieces >= 2:
         row["windows"] = [mean_backflow(START + SETTLE + k * WINDOW + 1e-9, START + SETTLE + (k + 1) * WINDOW)
                           for k in range(pieces)]
     # Over the settled window the inlet's backflow is the leak plus what the leaflets' bulging
     # toward the LV pushes out; less that, the leak itself.
-    sweep = leaflet_sweep(WORK / name, START + SETTLE)
+    sweep = leaflet_sweep(WORK / name, START + SETTLE, closed_end)
     if sweep is not None:
         t0, t1, toward_aorta = sweep
         backflow = mean_backflow(t0 + 1e-9, t1) * (t1 - t0)
@@ -282,6 +290,11 @@ def main():
                      f"{split['band']:.1f} | {split['pocket']:.1f} |")
     lines.append("")
     for r in rows:
+        if r.get("opened"):
+            lines.append(f"n = {r['n']}, grad-div {r['grad_div']:g}: the LV pressure passed the aortic one at "
+                         f"{r['closed_end']:g} s and the valve opened: the backflow columns, the windows and the "
+                         "leaflets' share stop there (the plane flux is at the end, in systole).")
+            lines.append("")
         if r.get("windows"):
             lines.append(f"n = {r['n']}, grad-div {r['grad_div']:g}: mean backflow (ml/s) in {WINDOW * 1000:.0f} ms windows "
                          f"from {START + SETTLE:g} s: " + ", ".join(f"{w:.2f}" for w in r["windows"]) + ".")
