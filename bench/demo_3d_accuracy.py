@@ -39,11 +39,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import check_options, executable, flow_volumes, numbers, plot_differences_against_time  # noqa: E402
+from study_tools import KERNEL_NAMES, check_options, executable, flow_volumes, numbers, plot_differences_against_time  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse", "--leaflets-with-grid"),
                   values={"--grids": numbers(int), "--also-dt": str,
-                          "--leaflet-kernel": ("variational", "IB_3", "IB_4", "IB_6")})
+                          "--leaflet-kernel": KERNEL_NAMES})
 
 VALSALVA = executable("valsalva")
 LEAFLETS_WITH_GRID = "--leaflets-with-grid" in sys.argv

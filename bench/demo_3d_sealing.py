@@ -46,10 +46,10 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, flow_volumes, numbers, with_grad_div, without_excluded_region  # noqa: E402
+from study_tools import KERNEL_NAMES, check_options, flow_volumes, numbers, with_grad_div, without_excluded_region  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only"),
-                  values={"--grids": numbers(int), "--leaflet-kernel": ("variational", "IB_3", "IB_4", "IB_6"),
+                  values={"--grids": numbers(int), "--leaflet-kernel": KERNEL_NAMES,
                           "--end": float, "--dt": float, "--grad-div": numbers(float),
                           "--leaflet-points": ("nodes", "quadrature"), "--extend-from": float})
 # demo_3d_accuracy reads its options at import: after the check.
@@ -220,7 +220,7 @@ def run(n, open_pocket=False, grad_div=None):
     # contraction, from 0.80 s of the 0.8 s beat): the leak figures stop there, at closed_end.
     last = next((i for i in range(len(t)) if t[i] > START + SETTLE and dp[i] <= 0), len(t) - 1)
     closed_end = t[last]
-    t, q, dp, closed_rows = t[:last + 1], q[:last + 1], dp[:last + 1], rows[:last + 1]
+    t, q, dp = t[:last + 1], q[:last + 1], dp[:last + 1]
 
     def mean_backflow(since, until=closed_end):
         steps = [i for i in range(1, len(t)) if since - 1e-12 <= t[i] <= until + 1e-12]
@@ -230,7 +230,7 @@ def run(n, open_pocket=False, grad_div=None):
     leak_rate = mean_backflow(closed_end - TAIL)
     settled_rate = mean_backflow(START + SETTLE) if closed_end > START + SETTLE + 2 * TAIL else None
     _, backward = flow_volumes(t, q)
-    leaflet = lambda quantity: max(float(closed_rows[-1][k]) for k in rows[0] if k.startswith("leaflet-") and k.endswith(quantity))
+    leaflet = lambda quantity: max(float(rows[last][k]) for k in rows[0] if k.startswith("leaflet-") and k.endswith(quantity))
     row.update(backward=backward, leak_rate=leak_rate, per_diastole=leak_rate * DIASTOLE, settled_rate=settled_rate,
                pressure_difference=sum(dp[i] for i in tail) / len(tail), peak_backflow=-min(q),
                displacement=leaflet("_max_displacement"), leaflet_speed=leaflet("_max_velocity"),
@@ -310,8 +310,9 @@ def main():
             lines.append("")
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
     # What a user wrote below the marker (when and how a run was made) outlives a rewrite.
-    if out.exists() and NOTES_MARKER in out.read_text():
-        lines += [NOTES_MARKER + out.read_text().split(NOTES_MARKER, 1)[1].rstrip("\n"), ""]
+    earlier = out.read_text() if out.exists() else ""
+    if NOTES_MARKER in earlier:
+        lines += [NOTES_MARKER + earlier.split(NOTES_MARKER, 1)[1].rstrip("\n"), ""]
     out.write_text("\n".join(lines))
     print("\n".join(lines))
 

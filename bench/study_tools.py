@@ -26,6 +26,8 @@ def numbers(kind):
 
 
 VALUE_KINDS = {int: "an integer", float: "a number", str: "a value"}
+# The delta kernels a part can name (source/coupling/delta_kernels.cc, kernel_names()).
+KERNEL_NAMES = ("variational", "IB_3", "IB_4", "IB_6")
 
 
 def check_options(doc, flags=(), values=None):
