@@ -25,7 +25,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, with_grad_div  # noqa: E402
+from study_tools import check_options, option_value, with_grad_div  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, values={"--reference": str, "--steps": int, "--repeats": int})
 # demo_3d_accuracy reads its options at import: after the check.
@@ -33,13 +33,13 @@ import demo_3d_accuracy as study  # noqa: E402
 
 if "--reference" not in sys.argv:
     sys.exit(__doc__)
-REFERENCE = Path(sys.argv[sys.argv.index("--reference") + 1]).resolve()
+REFERENCE = Path(option_value("--reference", str)).resolve()
 for required in ("valsalva", "libvalsalva.so"):
     if not (REFERENCE / required).exists():
         sys.exit(f"bench/coupling_build_comparison.py: --reference {REFERENCE} has no {required} (a copy of "
                  "build/app/valsalva and build/libvalsalva*.so is expected)")
-STEPS = int(sys.argv[sys.argv.index("--steps") + 1]) if "--steps" in sys.argv else 20
-REPEATS = int(sys.argv[sys.argv.index("--repeats") + 1]) if "--repeats" in sys.argv else 2
+STEPS = option_value("--steps", int, 20)
+REPEATS = option_value("--repeats", int, 2)
 WORK = study.ROOT / "output" / "bench_coupling_build_comparison"
 START, DT, GRID = 0.6, 5e-5, 8
 PHASES = ["coupling: points and search", "coupling: interpolation", "coupling: spreading", "coupling: forces",

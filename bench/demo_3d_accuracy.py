@@ -39,16 +39,24 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import KERNEL_NAMES, check_options, executable, flow_volumes, numbers, plot_differences_against_time  # noqa: E402
+from study_tools import check_options, executable, flow_volumes, KERNEL_NAMES, numbers, option_value, plot_differences_against_time  # noqa: E402
+
+
+def grid_steps(text):
+    """--also-dt's value: GRID:DT pairs, comma-separated."""
+    return [(int(n), float(dt)) for n, dt in (pair.split(":") for pair in text.split(","))]
+
+
+grid_steps.what = "comma-separated GRID:DT pairs such as 12:6.25e-5"
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse", "--leaflets-with-grid"),
-                  values={"--grids": numbers(int), "--also-dt": str,
+                  values={"--grids": numbers(int), "--also-dt": grid_steps,
                           "--leaflet-kernel": KERNEL_NAMES})
 
 VALSALVA = executable("valsalva")
 LEAFLETS_WITH_GRID = "--leaflets-with-grid" in sys.argv
 # --leaflet-kernel K: the leaflets' delta kernel instead of the scene's IB_6 (the wall keeps IB_3).
-LEAFLET_KERNEL = sys.argv[sys.argv.index("--leaflet-kernel") + 1] if "--leaflet-kernel" in sys.argv else None
+LEAFLET_KERNEL = option_value("--leaflet-kernel", KERNEL_NAMES)
 SUFFIX = ("_leaflets" if LEAFLETS_WITH_GRID else "") + (f"_{LEAFLET_KERNEL.lower()}" if LEAFLET_KERNEL else "")
 WORK = ROOT / "output" / ("bench_demo_3d_accuracy" + SUFFIX)
 # The leaflet models refined with the grid, built on first use, shared by the kernel variants
@@ -61,12 +69,10 @@ END = 0.075
 # At n = 16, 1e-4 s was not stable either (the wall's energy doubled every ms from 0.062 s), at
 # the law's limit: 5e-5 s is half of it (about an hour here).
 TIME_STEPS = {8: 2e-4, 12: 1.25e-4, 16: 5e-5}
-GRIDS = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
+GRIDS = option_value("--grids", numbers(int), [8, 12, 16])
 # Runs (n, dt): each grid at its own step, plus --also-dt N:DT,... (a grid at another step, to
 # tell the step's share of a difference from the grid's).
-RUNS = [(n, TIME_STEPS[n]) for n in GRIDS] + (
-    [(int(a), float(b)) for a, b in (x.split(":") for x in sys.argv[sys.argv.index("--also-dt") + 1].split(","))]
-    if "--also-dt" in sys.argv else [])
+RUNS = [(n, TIME_STEPS[n]) for n in GRIDS] + option_value("--also-dt", grid_steps, [])
 
 
 def tag(n, dt):

@@ -20,14 +20,14 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, flow_volumes, numbers, with_grad_div  # noqa: E402
+from study_tools import check_options, flow_volumes, numbers, option_value, with_grad_div  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",), values={"--grad-div": numbers(float), "--grid": int})
 # demo_3d_accuracy reads its options at import: after the check.
 import demo_3d_accuracy as study  # noqa: E402
 
-GRAD_DIVS = [float(g) for g in sys.argv[sys.argv.index("--grad-div") + 1].split(",")] if "--grad-div" in sys.argv else [10, 100]
-GRID = int(sys.argv[sys.argv.index("--grid") + 1]) if "--grid" in sys.argv else 8
+GRAD_DIVS = option_value("--grad-div", numbers(float), [10, 100])
+GRID = option_value("--grid", int, 8)
 WORK = study.ROOT / "output" / "bench_demo_3d_grad_div"
 END = 0.085  # the demo's End time
 

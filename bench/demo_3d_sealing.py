@@ -28,10 +28,15 @@ the line "<!-- notes: kept when the bench rewrites this file -->" in the earlier
 --extend-from T: each run resumes from the last checkpoint of the same run to --end T (this
 bench's folder for that end, which must have completed: a run writes a checkpoint at its end)
 and goes on to --end; its timeseries holds the whole window, and the wall time is both parts'.
+--start T: the runs start at T (0.30-0.80 s; 0.60 if not given), the Windkessel at the pressure
+that decays freely to the scene's 80 mmHg at 0.60 s (R_p C = 1.38 s: 99 mmHg at 0.30 s, where the
+LV pressure falls below it): from 0.30 s the meshed-closed valve takes the load as it builds.
+--window-output: every field written once per 10 ms, and a table of those windows from the start:
+the inlet's backflow, the leaflets' own share of it, and the leak (backflow less that share).
 
     bench/demo_3d_sealing.py [--reuse] [--grids 8,12,16] [--leaflet-kernel IB_4] [--end 0.68] [--dt 5e-5]
                              [--open-pocket] [--grad-div 10,100] [--leaflet-points quadrature] [--table-only]
-                             [--extend-from 0.66]
+                             [--extend-from 0.66] [--start 0.30] [--window-output]
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
@@ -46,24 +51,32 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import KERNEL_NAMES, check_options, flow_volumes, numbers, with_grad_div, without_excluded_region  # noqa: E402
+from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, with_grad_div, without_excluded_region  # noqa: E402
 if __name__ == "__main__":
-    check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only"),
+    check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only", "--window-output"),
                   values={"--grids": numbers(int), "--leaflet-kernel": KERNEL_NAMES,
                           "--end": float, "--dt": float, "--grad-div": numbers(float),
-                          "--leaflet-points": ("nodes", "quadrature"), "--extend-from": float})
+                          "--leaflet-points": ("nodes", "quadrature"), "--extend-from": float, "--start": float})
 # demo_3d_accuracy reads its options at import: after the check.
 import demo_3d_accuracy as study  # noqa: E402
 import vtu  # noqa: E402
 
-START, TAIL = 0.60, 0.005
+TAIL = 0.005
+# --start T: the run starts at T instead of 0.60 s (late diastole). The valve is meshed closed, so
+# a start in the closed phase's first half (from 0.30 s, where the LV pressure falls below the
+# aortic one) takes the load as it builds, and the closure's highest load (about 90 mmHg at 0.40 s).
+START = option_value("--start", float, 0.60)
+assert 0.30 <= START <= 0.80, f"--start {START:g}: within the closed phase of the demo's beat, 0.30-0.80 s"
 # The leaflets take about 40 ms to stop sweeping under the load; after that they still rock
 # (periods of 10-20 ms), so the leak is the mean backflow from START + SETTLE to the end.
 SETTLE = 0.04
 WINDOW = 0.01  # s: the settled backflow is also listed in pieces this long
+# --window-output: every field (and so the leaflets) written once a WINDOW, so that the leaflets'
+# own motion is taken out of each window's backflow (without it they write at the runs' ends only).
+WINDOW_OUTPUT = "--window-output" in sys.argv
 NOTES_MARKER = "<!-- notes: kept when the bench rewrites this file -->"
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
-END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0.62
+END = option_value("--end", float, 0.62)
 # Under the full load the Driessen leaflets stiffen, and their thin-wall step limit falls below
 # the demo study's steps (at n = 8, 1.7e-4 s against dt = 2e-4 s after 5 ms). Half the study's
 # steps, shrinking as h^(3/2). Once the fibres are fully stretched (c 1-3 MPa) these are still
@@ -71,22 +84,22 @@ END = float(sys.argv[sys.argv.index("--end") + 1]) if "--end" in sys.argv else 0
 TIME_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
 # --dt DT: this step on every grid instead (to tell the step's share of what a run does).
 if "--dt" in sys.argv:
-    TIME_STEPS = {n: float(sys.argv[sys.argv.index("--dt") + 1]) for n in TIME_STEPS}
+    TIME_STEPS = {n: option_value("--dt", float) for n in TIME_STEPS}
 # --grad-div G1,G2: each grid at each of these Fluid/Grad-div stabilization values (the scene: 10),
 # which penalises the Taylor-Hood velocity's discrete divergence at the leaflets' pressure jump.
-GRAD_DIVS = ([float(g) for g in sys.argv[sys.argv.index("--grad-div") + 1].split(",")]
-             if "--grad-div" in sys.argv else [None])
+GRAD_DIVS = option_value("--grad-div", numbers(float), [None])
 # --leaflet-points quadrature: the leaflets coupled at Gauss points chosen by Point density (the
 # force density spread) instead of their P2 nodes (the scene), to tell whether the nodes' gaps leak.
-LEAFLET_POINTS = sys.argv[sys.argv.index("--leaflet-points") + 1] if "--leaflet-points" in sys.argv else "nodes"
+LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
 assert LEAFLET_POINTS in ("nodes", "quadrature"), f"--leaflet-points {LEAFLET_POINTS}: nodes or quadrature"
 DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
 KERNEL = study.LEAFLET_KERNEL
 SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
           + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else "")
-          + ("_grad_div" if "--grad-div" in sys.argv else "") + ("_quadrature" if LEAFLET_POINTS == "quadrature" else ""))
+          + ("_grad_div" if "--grad-div" in sys.argv else "") + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "")
+          + (f"_from{START:g}" if START != 0.60 else "") + ("_window_output" if WINDOW_OUTPUT else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
-EXTEND_FROM = float(sys.argv[sys.argv.index("--extend-from") + 1]) if "--extend-from" in sys.argv else None
+EXTEND_FROM = option_value("--extend-from", float)
 if EXTEND_FROM is not None:
     assert START < EXTEND_FROM < END, f"--extend-from {EXTEND_FROM:g}: between the start {START:g} and --end {END:g}"
     EARLIER_WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX.replace(f"_to{END:g}", f"_to{EXTEND_FROM:g}" if EXTEND_FROM != 0.62 else ""))
@@ -183,9 +196,32 @@ def leaflet_sweep(folder, since, until):
     return times[0], times[-1], area * float(np.mean(shift))
 
 
+def entry(text, name):
+    return float(re.search(rf"set {re.escape(name)} *= *(\S+)", text).group(1))
+
+
+def windkessel_at_start(text):
+    """The Windkessel's pressure (mmHg) at START: the scene's Initial pressure at 0.60 s (the runs
+    from there), decaying freely over R_p C while the valve is closed (no inflow, distal pressure 0),
+    so that a run from an earlier START comes to 0.60 s near the state those runs start from."""
+    assert "set Distal pressure" not in text, "the decay assumes the default distal pressure of 0"
+    decay_time = entry(text, "Peripheral resistance") * entry(text, "Compliance")  # s: mmHg s/ml * ml/mmHg
+    return entry(text, "Initial pressure") * np.exp((0.60 - START) / decay_time)
+
+
+def lv_pressure(t):
+    """The scene's LV waveform (mmHg) at t, linearly interpolated (the code's is monotone cubic)."""
+    table = np.loadtxt(study.ROOT / "data" / "circulation" / "lv_pressure_idealized.csv", delimiter=",", comments="#")
+    return float(np.interp(t, table[:, 0], table[:, 1]))
+
+
 def run(n, open_pocket=False, grad_div=None):
     dt = TIME_STEPS[n]
     text = study.scene(n, dt, start=START, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL)
+    if START != 0.60:
+        text = re.sub(r"set Initial pressure( *)= *\S+", rf"set Initial pressure\g<1>= {windkessel_at_start(text):.2f}", text)
+    if WINDOW_OUTPUT:
+        text = re.sub(r"set Field output interval *=.*", f"set Field output interval = {round(WINDOW / dt)}", text)
     if open_pocket:
         text = without_excluded_region(text)
     if grad_div is not None:
@@ -248,20 +284,32 @@ def run(n, open_pocket=False, grad_div=None):
         backflow = mean_backflow(t0 + 1e-9, t1) * (t1 - t0)
         row["sweep"] = dict(t0=t0, t1=t1, backflow=backflow, toward_aorta=toward_aorta,
                             leak_rate=(backflow + toward_aorta) / (t1 - t0))
+    # With the leaflets written once a window, each window from the start less their own motion in it.
+    if WINDOW_OUTPUT:
+        row["window_leaks"] = []
+        for k in range(int((closed_end - START + 1e-9) // WINDOW)):
+            a, b = START + k * WINDOW, START + (k + 1) * WINDOW
+            sweep = leaflet_sweep(WORK / name, a, b)
+            if sweep is None or abs(sweep[0] - a) > 1e-6 or abs(sweep[1] - b) > 1e-6:
+                continue
+            backflow = mean_backflow(a + 1e-9, b) * WINDOW
+            row["window_leaks"].append(dict(t0=a, t1=b, backflow=backflow / WINDOW, leaflets=-sweep[2] / WINDOW,
+                                            leak=(backflow + sweep[2]) / WINDOW, dp=np.interp(0.5 * (a + b), t, dp)))
     return row
 
 
 def main():
-    grids = [int(n) for n in sys.argv[sys.argv.index("--grids") + 1].split(",")] if "--grids" in sys.argv else [8, 12, 16]
+    grids = option_value("--grids", numbers(int), [8, 12, 16])
     if "--table-only" in sys.argv and "--reuse" not in sys.argv:
         sys.argv.append("--reuse")
     rows = [run(n, open_pocket, grad_div) for n in grids for grad_div in GRAD_DIVS
             for open_pocket in ([False, True] if "--open-pocket" in sys.argv else [False])]
     rows = [row for row in rows if row is not None]
     kernel = KERNEL or "IB_6"
+    start_windkessel = windkessel_at_start((study.ROOT / "prm" / "aortic_root_demo.prm").read_text())
     lines = ["# The closed 3D valve under the full diastolic load", "",
              f"`bench/demo_3d_sealing.py{' --leaflet-kernel ' + KERNEL if KERNEL else ''}`: `prm/aortic_root_demo.prm` "
-             f"from t = {START} s (LV 5 mmHg, Windkessel 80 mmHg) to {END} s on n x n x 2n Q2 cells, "
+             f"from t = {START:g} s (LV {lv_pressure(START):.0f} mmHg, Windkessel {start_windkessel:.0f} mmHg) to {END:g} s on n x n x 2n Q2 cells, "
              f"leaflets refined with the grid and coupled at their {'nodes' if LEAFLET_POINTS == 'nodes' else 'Gauss points (Point density 2)'} with {kernel}, 2 ranks, one run at a time. "
              f"End backflow: the mean over the last {TAIL * 1000:.0f} ms; it is the leak through the closed valve only "
              "once the leaflets have stopped (their largest node speed at the end, the last column); "
@@ -308,6 +356,18 @@ def main():
                          f"backflow {'plus' if w['toward_aorta'] > 0 else 'less'} the leaflets' share: "
                          f"{w['leak_rate']:.2f} ml/s, **{w['leak_rate'] * DIASTOLE:.2f} ml per diastole** at that rate.")
             lines.append("")
+        if r.get("window_leaks"):
+            lines += [f"n = {r['n']}, grad-div {r['grad_div']:g}, {WINDOW * 1000:.0f} ms windows from the leaflets' outputs "
+                      "(ml/s): the inlet's backflow, the leaflets' own share of it (their mean axial displacement "
+                      "change times their projected area: + when they bulge toward the LV; rough) and the leak, "
+                      "the backflow less that share.", "",
+                      "| window (s) | aortic - LV pressure, mid-window (mmHg) | backflow | leaflets' share | leak |",
+                      "|---|---|---|---|---|"]
+            lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['dp']:.1f} | {w['backflow']:.2f} | {w['leaflets']:.2f} | {w['leak']:.2f} |"
+                      for w in r["window_leaks"]]
+            leaks = [w["leak"] for w in r["window_leaks"]]
+            lines += ["", f"Mean leak over the {len(leaks)} windows: {np.mean(leaks):.2f} ml/s, "
+                      f"**{np.mean(leaks) * DIASTOLE:.2f} ml per diastole** at that rate.", ""]
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
     # What a user wrote below the marker (when and how a run was made) outlives a rewrite.
     earlier = out.read_text() if out.exists() else ""

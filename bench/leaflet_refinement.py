@@ -18,9 +18,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable, option_value  # noqa: E402 (bench/ is on the path: the script's folder)
+# The leaflets' parameter sets (Structure/Part leaflet-k/Parameter set).
+PARAMETER_SETS = ("fresh", "fixed 0 mmHg", "fixed 4 mmHg")
 if __name__ == "__main__":
-    check_options(__doc__, flags=("--quick", "--reuse"), values={"--set": ("fresh", "fixed 0 mmHg", "fixed 4 mmHg")})
+    check_options(__doc__, flags=("--quick", "--reuse"), values={"--set": PARAMETER_SETS})
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_leaflet"
 
@@ -61,7 +63,7 @@ def summarise(element, cells, summary, elapsed):
 
 
 def main():
-    parameter_set = sys.argv[sys.argv.index("--set") + 1] if "--set" in sys.argv else "fresh"
+    parameter_set = option_value("--set", PARAMETER_SETS, "fresh")
     quick = "--quick" in sys.argv
     WORK.mkdir(parents=True, exist_ok=True)
     # P2 is the shipped element; Q2 hexahedra reach finer meshes at the same cost (fewer DoFs

@@ -18,7 +18,6 @@ Writes doc/preconditioner-iterations.md.
 """
 import csv
 import json
-import os
 import re
 import subprocess
 from pathlib import Path

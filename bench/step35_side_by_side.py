@@ -22,7 +22,6 @@ Valsalva one refinement finer with half the time step.
 Writes doc/step35-comparison.md (the table that doc/performance.md quotes).
 """
 import json
-import math
 import os
 import re
 import shutil

@@ -61,11 +61,23 @@ def check_options(doc, flags=(), values=None):
                 sys.exit(f"{script}: {argument} {value}: expected one of {', '.join(kind)}")
         else:
             try:
-                kind(value)
+                parsed(kind, value)
             except ValueError:
                 what = getattr(kind, "what", VALUE_KINDS.get(kind, "a valid value"))
                 sys.exit(f"{script}: {argument} {value}: expected {what}")
         index += 2
+
+
+def parsed(kind, text):
+    """text read as kind (as check_options takes it): a tuple of words keeps the word."""
+    return text if isinstance(kind, tuple) else kind(text)
+
+
+def option_value(name, kind, default=None):
+    """The value that follows the option name on the command line, read as kind (int, float, str,
+    numbers(kind) or a tuple of words, as for check_options), or default when name is absent. The
+    benches' one reader of their values: check_options has made sure they parse."""
+    return parsed(kind, sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
 
 
 def short_variant(text, output_directory, end_time, edits=()):

@@ -27,7 +27,7 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable, option_value  # noqa: E402 (bench/ is on the path: the script's folder)
 if __name__ == "__main__":
     check_options(__doc__, values={"--3d-refinements": int})
 VALSALVA = executable("valsalva")
@@ -78,7 +78,7 @@ def main():
     WORK.mkdir(parents=True, exist_ok=True)
     rows = [run(2), run(3)]
     if "--3d-refinements" in sys.argv:
-        rows.append(run(3, int(sys.argv[sys.argv.index("--3d-refinements") + 1])))
+        rows.append(run(3, option_value("--3d-refinements", int)))
     lines = ["| run | DoFs | Q_out | P_out | P_wk | wall time (s) |", "|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['name']} | {r['dofs']} | {r['q']:.2%} | {r['pout']:.2%} | {r['pwk']:.2%} | {r['wall']:.1f} |")

@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH  # noqa: E402
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import check_options, closing_volume, executable  # noqa: E402
+from study_tools import check_options, closing_volume, executable, option_value  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",), values={"--ranks": int})
 
@@ -66,7 +66,7 @@ def closing_volumes():
 
 
 def main():
-    ranks = int(sys.argv[sys.argv.index("--ranks") + 1]) if "--ranks" in sys.argv else 1
+    ranks = option_value("--ranks", int, 1)
     summary_file = OUTPUT / "summary.json"
     if "--reuse" not in sys.argv or not summary_file.exists():
         run(ranks)

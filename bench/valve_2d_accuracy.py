@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import check_options, executable, flow_volumes, plot_differences_against_time  # noqa: E402
+from study_tools import check_options, executable, flow_volumes, option_value, plot_differences_against_time  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",), values={"--jobs": int})
 
@@ -69,7 +69,7 @@ def run(job):
 
 def main():
     WORK.mkdir(parents=True, exist_ok=True)
-    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 2
+    jobs = option_value("--jobs", int, 2)
     with ThreadPoolExecutor(jobs) as pool:
         rows = list(pool.map(run, RUNS))
     # The finest run is the reference; if it failed, the finest completed one with the default kernel.

@@ -18,7 +18,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable, option_value  # noqa: E402 (bench/ is on the path: the script's folder)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",), values={"--jobs": int})
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
@@ -75,7 +75,7 @@ def run_all(work, run, runs):
     """Makes @p work and runs @p run on each of @p runs, --jobs N at a time (default 1); returns
     the results in order."""
     work.mkdir(parents=True, exist_ok=True)
-    jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 1
+    jobs = option_value("--jobs", int, 1)
     with ThreadPoolExecutor(jobs) as pool:
         return list(pool.map(run, runs))
 

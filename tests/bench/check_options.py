@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""The benches' command-line check (bench/study_tools.py check_options). Expected behaviour, from
-its contract: -h/--help prints the bench's docstring and exits 0 before anything runs; an unknown
-argument, an option without its value, or a value that does not parse exits non-zero with a
-message naming the argument; valid command lines pass. Run in a child interpreter per case, as a
+"""The benches' command-line check (bench/study_tools.py check_options) and their reader of values
+(option_value). Expected behaviour, from their contract: -h/--help prints the bench's docstring and
+exits 0 before anything runs; an unknown argument, an option without its value, or a value that
+does not parse exits non-zero with a message naming the argument; valid command lines pass, and
+option_value gives each value as the check read it, or the default when the option is absent. Run in a child interpreter per case, as a
 bench would be."""
 import subprocess
 import sys
@@ -12,16 +13,17 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
 CHILD = f"""
 import sys
 sys.path.insert(0, {str(BENCH)!r})
-from study_tools import check_options, numbers
+from study_tools import check_options, numbers, option_value
 sys.argv = ["bench/example.py"] + sys.argv[1:]
 check_options("Example bench. usage: bench/example.py [--reuse] [--grids 8,12] [--end 0.7] [--points nodes]",
               flags=("--reuse",), values={{"--grids": numbers(int), "--end": float, "--points": ("nodes", "quadrature")}})
-print("passed")
+print("passed", option_value("--grids", numbers(int), [16]), option_value("--end", float, 0.5),
+      option_value("--points", ("nodes", "quadrature"), "nodes"))
 """
 
 CASES = [  # arguments, expected exit status, text the output must hold
-    ([], 0, "passed"),
-    (["--reuse", "--grids", "8,12", "--end", "0.7", "--points", "quadrature"], 0, "passed"),
+    ([], 0, "passed [16] 0.5 nodes"),
+    (["--reuse", "--grids", "8,12", "--end", "0.7", "--points", "quadrature"], 0, "passed [8, 12] 0.7 quadrature"),
     (["--help"], 0, "Example bench. usage"),
     (["-h", "--bogus"], 0, "Example bench. usage"),
     (["--grid", "8"], 1, "unknown argument '--grid'"),
@@ -37,7 +39,7 @@ failures = 0
 for arguments, status, text in CASES:
     child = subprocess.run([sys.executable, "-c", CHILD] + arguments, capture_output=True, text=True)
     output = child.stdout + child.stderr
-    ok = child.returncode == status and text in output and ("passed" in output) == (text == "passed")
+    ok = child.returncode == status and text in output and ("passed" in output) == text.startswith("passed")
     print(f"{'ok' if ok else 'FAILED'}: {' '.join(arguments) or '(none)'} -> status {child.returncode}")
     failures += not ok
     if not ok:
