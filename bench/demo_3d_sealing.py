@@ -74,6 +74,7 @@ WINDOW = 0.01  # s: the settled backflow is also listed in pieces this long
 # --window-output: every field (and so the leaflets) written once a WINDOW, so that the leaflets'
 # own motion is taken out of each window's backflow (without it they write at the runs' ends only).
 WINDOW_OUTPUT = "--window-output" in sys.argv
+LAST_WINDOWS = 3  # the leak at the end of a windowed run: the mean of its last windows
 NOTES_MARKER = "<!-- notes: kept when the bench rewrites this file -->"
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
 END = option_value("--end", float, 0.62)
@@ -365,9 +366,15 @@ def main():
                       "|---|---|---|---|---|"]
             lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['dp']:.1f} | {w['backflow']:.2f} | {w['leaflets']:.2f} | {w['leak']:.2f} |"
                       for w in r["window_leaks"]]
-            leaks = [w["leak"] for w in r["window_leaks"]]
-            lines += ["", f"Mean leak over the {len(leaks)} windows: {np.mean(leaks):.2f} ml/s, "
-                      f"**{np.mean(leaks) * DIASTOLE:.2f} ml per diastole** at that rate.", ""]
+            # Volumes over all the windows (the closure's with them: a rate over those is no diastole's),
+            # and the rate of the last LAST_WINDOWS, once the leaflets have settled into the load.
+            windows = r["window_leaks"]
+            volume = lambda key: sum(w[key] for w in windows) * WINDOW
+            end_leak = np.mean([w["leak"] for w in windows[-LAST_WINDOWS:]])
+            lines += ["", f"Over the {len(windows)} windows ({windows[0]['t0']:.2f}-{windows[-1]['t1']:.2f} s): "
+                      f"{volume('backflow'):.3f} ml back at the inlet, {volume('leaflets'):.3f} ml of it the leaflets' "
+                      f"own motion, {volume('leak'):.3f} ml leak. The last {LAST_WINDOWS} windows' leak: {end_leak:.2f} ml/s, "
+                      f"**{end_leak * DIASTOLE:.2f} ml per diastole** at that rate.", ""]
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
     # What a user wrote below the marker (when and how a run was made) outlives a rewrite.
     earlier = out.read_text() if out.exists() else ""
