@@ -64,9 +64,10 @@ import vtu  # noqa: E402
 TAIL = 0.005
 # --start T: the run starts at T instead of 0.60 s (late diastole). The valve is meshed closed, so
 # a start in the closed phase's first half (from 0.30 s, where the LV pressure falls below the
-# aortic one) takes the load as it builds, and the closure's highest load (about 90 mmHg at 0.40 s).
+# aortic one) takes the load as it builds, and the beat's highest load (85 mmHg at 0.41 s).
 START = option_value("--start", float, 0.60)
-assert 0.30 <= START <= 0.80, f"--start {START:g}: within the closed phase of the demo's beat, 0.30-0.80 s"
+if not 0.30 <= START <= 0.80:
+    sys.exit(f"bench/demo_3d_sealing.py --start {START:g}: expected a time in the demo beat's closed phase, 0.30-0.80 s")
 # The leaflets take about 40 ms to stop sweeping under the load; after that they still rock
 # (periods of 10-20 ms), so the leak is the mean backflow from START + SETTLE to the end.
 SETTLE = 0.04
@@ -92,7 +93,6 @@ GRAD_DIVS = option_value("--grad-div", numbers(float), [None])
 # --leaflet-points quadrature: the leaflets coupled at Gauss points chosen by Point density (the
 # force density spread) instead of their P2 nodes (the scene), to tell whether the nodes' gaps leak.
 LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
-assert LEAFLET_POINTS in ("nodes", "quadrature"), f"--leaflet-points {LEAFLET_POINTS}: nodes or quadrature"
 DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
 KERNEL = study.LEAFLET_KERNEL
 SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
@@ -102,7 +102,8 @@ SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
 EXTEND_FROM = option_value("--extend-from", float)
 if EXTEND_FROM is not None:
-    assert START < EXTEND_FROM < END, f"--extend-from {EXTEND_FROM:g}: between the start {START:g} and --end {END:g}"
+    if not START < EXTEND_FROM < END:
+        sys.exit(f"bench/demo_3d_sealing.py --extend-from {EXTEND_FROM:g}: expected a time between the start {START:g} and --end {END:g}")
     EARLIER_WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX.replace(f"_to{END:g}", f"_to{EXTEND_FROM:g}" if EXTEND_FROM != 0.62 else ""))
 
 
