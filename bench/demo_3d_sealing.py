@@ -40,6 +40,7 @@ the inlet's backflow, the leaflets' own share of it, and the leak (backflow less
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
+import functools
 import glob
 import json
 import re
@@ -175,6 +176,12 @@ def flux_split(folder, z0=SPLIT_PLANE):
                 band=flux[~lumen & ~pocket].sum())
 
 
+@functools.lru_cache(maxsize=None)
+def read_output(pvtu):
+    """One output's pieces, read once: each window's end is the next one's start."""
+    return vtu.read(pvtu.replace(".pvtu", ".*.vtu"))
+
+
 def leaflet_sweep(folder, since, until):
     """How much blood the leaflets push toward the aorta between their first output at or after
     `since` and their last at or before `until`: (t0, t1, ml), negative when they bulge further toward the LV (which
@@ -190,7 +197,7 @@ def leaflet_sweep(folder, since, until):
         return None
     shift, projection = [], []
     for k in (1, 2, 3):
-        first, last = (vtu.read(str(folder / name).replace(".pvtu", ".*.vtu")) for t, name in outputs[k]
+        first, last = (read_output(str(folder / name)) for t, name in outputs[k]
                        if t in (times[0], times[-1]))
         shift.append((last["displacement"][:, 2] - first["displacement"][:, 2]).mean())
         projection.append(last["points"][:, :2] + last["displacement"][:, :2])
@@ -199,6 +206,7 @@ def leaflet_sweep(folder, since, until):
 
 
 def entry(text, name):
+    """The number a scene text sets for the entry name (its first occurrence)."""
     return float(re.search(rf"set {re.escape(name)} *= *(\S+)", text).group(1))
 
 
@@ -247,7 +255,7 @@ def run(n, open_pocket=False, grad_div=None):
         (WORK / name / "total_wall_time.txt").write_text(f"{wall}\n")
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=wall,
                pocket="blood" if open_pocket else "excluded",
-               grad_div=float(re.search(r"set Grad-div stabilization *= *(\S+)", text).group(1)))
+               grad_div=entry(text, "Grad-div stabilization"))
     if summary["status"] != "completed":
         row["error"] = summary.get("error", "no summary").strip()[:200]
         return row
