@@ -86,8 +86,9 @@ END = option_value("--end", float, 0.62)
 # 0.7-1.1 times the re-estimated limit and the runs warn (doc/results.md).
 TIME_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
 # --dt DT: this step on every grid instead (to tell the step's share of what a run does).
-if "--dt" in sys.argv:
-    TIME_STEPS = {n: option_value("--dt", float) for n in TIME_STEPS}
+DT = option_value("--dt", float)
+if DT is not None:
+    TIME_STEPS = dict.fromkeys(TIME_STEPS, DT)
 # --grad-div G1,G2: each grid at each of these Fluid/Grad-div stabilization values (the scene: 10),
 # which penalises the Taylor-Hood velocity's discrete divergence at the leaflets' pressure jump.
 GRAD_DIVS = option_value("--grad-div", numbers(float), [None])
@@ -97,7 +98,7 @@ LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "node
 DIASTOLE = 0.5  # s of a 0.8 s beat with the valve closed
 KERNEL = study.LEAFLET_KERNEL
 SUFFIX = ((f"_{KERNEL.lower()}" if KERNEL else "") + (f"_to{END:g}" if END != 0.62 else "")
-          + (f"_dt{TIME_STEPS[8]:g}" if "--dt" in sys.argv else "") + ("_open_pocket" if "--open-pocket" in sys.argv else "")
+          + (f"_dt{DT:g}" if DT is not None else "") + ("_open_pocket" if "--open-pocket" in sys.argv else "")
           + ("_grad_div" if "--grad-div" in sys.argv else "") + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "")
           + (f"_from{START:g}" if START != 0.60 else "") + ("_window_output" if WINDOW_OUTPUT else ""))
 WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX)
