@@ -12,7 +12,9 @@ that rate times a 0.5 s diastole, against the goal of under 1 ml per beat; the s
 (the mean once the leaflets no longer sweep), also in 10 ms pieces when the window runs 20 ms
 or more past 0.64 s (the leaflets rock, and leak in bursts), and from the leaflets' first output
 after 0.64 s to their last, that backflow less what the leaflets' own motion pushed out of the
-inlet (as the load changes they bulge toward the LV or back; a rough estimate, leaflet_sweep).
+inlet (as the load changes they bulge toward the LV or back: the change of the volume below their
+LV-facing faces, leaflet_sweep; the rough estimate before, their mean axial displacement change
+times their projected area, is reported beside it).
 A window that runs past the valve's opening (the LV pressure above the aortic one, from about
 0.85 s) has these figures up to the opening.
 Where the backflow
@@ -60,6 +62,7 @@ if __name__ == "__main__":
                           "--leaflet-points": ("nodes", "quadrature"), "--extend-from": float, "--start": float})
 # demo_3d_accuracy reads its options at import: after the check.
 import demo_3d_accuracy as study  # noqa: E402
+import surface_volume  # noqa: E402
 import vtu  # noqa: E402
 
 TAIL = 0.005
@@ -179,16 +182,26 @@ def flux_split(folder, z0=SPLIT_PLANE):
 
 @functools.lru_cache(maxsize=None)
 def read_output(pvtu):
-    """One output's pieces, read once: each window's end is the next one's start."""
-    return vtu.read(pvtu.replace(".pvtu", ".*.vtu"))
+    """One output's pieces with their cells, read once: each window's end is the next one's start."""
+    return vtu.read_tetrahedra(pvtu.replace(".pvtu", ".*.vtu"))
+
+
+@functools.lru_cache(maxsize=None)
+def ventricular_faces(pvtu):
+    """The leaflet's boundary triangles that face the LV (down, -z) in the reference configuration."""
+    output = read_output(pvtu)
+    reference = output["points"].astype(float)
+    return surface_volume.facing_down(reference, surface_volume.boundary_triangles(reference, output["tetrahedra"]))
 
 
 def leaflet_sweep(folder, since, until):
     """How much blood the leaflets push toward the aorta between their first output at or after
-    `since` and their last at or before `until`: (t0, t1, ml), negative when they bulge further toward the LV (which
-    the inlet reads as backflow without any passing the valve). A rough estimate: the mean change
-    of the axial displacement over the output's points (one set per cell, so cell-weighted) times
-    the area of the three leaflets' deformed projection on the annulus plane."""
+    `since` and their last at or before `until`: (t0, t1, ml by their faces, ml rough), negative when they bulge further
+    toward the LV (which the inlet reads as backflow without any passing the valve). By their faces: the
+    change of the volume between their LV-facing faces and the annulus plane (bench/surface_volume.py).
+    Rough, the estimate before: the mean change of the axial displacement over the output's points (one
+    set per cell, so cell-weighted) times the area of the three leaflets' deformed projection on the
+    annulus plane."""
     outputs = {}
     for k in (1, 2, 3):
         pvd = (folder / f"leaflet-{k}.pvd").read_text()
@@ -196,14 +209,17 @@ def leaflet_sweep(folder, since, until):
     times = [t for t, _ in outputs[1] if since - 1e-9 <= t <= until + 1e-9]
     if len(times) < 2:
         return None
-    shift, projection = [], []
+    shift, projection, by_faces = [], [], 0.0
     for k in (1, 2, 3):
-        first, last = (read_output(str(folder / name)) for t, name in outputs[k]
-                       if t in (times[0], times[-1]))
+        names = [str(folder / name) for t, name in outputs[k] if t in (times[0], times[-1])]
+        first, last = (read_output(name) for name in names)
+        faces = ventricular_faces(str(folder / outputs[k][0][1]))
+        by_faces += sum(sign * surface_volume.volume_below(output["points"] + output["displacement"], faces)
+                        for sign, output in ((-1, first), (1, last)))
         shift.append((last["displacement"][:, 2] - first["displacement"][:, 2]).mean())
         projection.append(last["points"][:, :2] + last["displacement"][:, :2])
     area = ConvexHull(np.vstack(projection)).volume
-    return times[0], times[-1], area * float(np.mean(shift))
+    return times[0], times[-1], by_faces, area * float(np.mean(shift))
 
 
 def entry(text, name):
@@ -291,9 +307,9 @@ def run(n, open_pocket=False, grad_div=None):
     # toward the LV pushes out; less that, the leak itself.
     sweep = leaflet_sweep(WORK / name, START + SETTLE, closed_end)
     if sweep is not None:
-        t0, t1, toward_aorta = sweep
+        t0, t1, toward_aorta, rough = sweep
         backflow = mean_backflow(t0 + 1e-9, t1) * (t1 - t0)
-        row["sweep"] = dict(t0=t0, t1=t1, backflow=backflow, toward_aorta=toward_aorta,
+        row["sweep"] = dict(t0=t0, t1=t1, backflow=backflow, toward_aorta=toward_aorta, rough=rough,
                             leak_rate=(backflow + toward_aorta) / (t1 - t0))
     # With the leaflets written once a window, each window from the start less their own motion in it.
     if WINDOW_OUTPUT:
@@ -305,7 +321,8 @@ def run(n, open_pocket=False, grad_div=None):
                 continue
             backflow = mean_backflow(a + 1e-9, b) * WINDOW
             row["window_leaks"].append(dict(t0=a, t1=b, backflow=backflow / WINDOW, leaflets=-sweep[2] / WINDOW,
-                                            leak=(backflow + sweep[2]) / WINDOW, dp=np.interp(0.5 * (a + b), t, dp)))
+                                            rough=-sweep[3] / WINDOW, leak=(backflow + sweep[2]) / WINDOW,
+                                            dp=np.interp(0.5 * (a + b), t, dp)))
     return row
 
 
@@ -363,19 +380,21 @@ def main():
             lines.append(f"n = {r['n']}, grad-div {r['grad_div']:g}, from the leaflets' output at {w['t0']:g} s to "
                          f"{w['t1']:g} s: {w['backflow']:.3f} ml backflow at the inlet; the leaflets moved "
                          f"{abs(w['toward_aorta']):.3f} ml toward the {'aorta' if w['toward_aorta'] > 0 else 'LV'} "
-                         "(mean axial displacement change times their projected area; rough); the leak, that "
+                         f"(the volume below their LV-facing faces; {w['rough']:+.3f} ml, + toward the aorta, by the rough estimate "
+                         "of their mean axial displacement change times their projected area); the leak, that "
                          f"backflow {'plus' if w['toward_aorta'] > 0 else 'less'} the leaflets' share: "
                          f"{w['leak_rate']:.2f} ml/s, **{w['leak_rate'] * DIASTOLE:.2f} ml per diastole** at that rate.")
             lines.append("")
         if r.get("window_leaks"):
             lines += [f"n = {r['n']}, grad-div {r['grad_div']:g}, {WINDOW * 1000:.0f} ms windows from the leaflets' outputs "
-                      "(ml/s): the inlet's backflow, the leaflets' own share of it (their mean axial displacement "
-                      "change times their projected area: + when they bulge toward the LV; rough) and the leak, "
-                      "the backflow less that share.", "",
-                      "| window (s) | aortic - LV pressure, mid-window (mmHg) | backflow | leaflets' share | leak |",
-                      "|---|---|---|---|---|"]
-            lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['dp']:.1f} | {w['backflow']:.2f} | {w['leaflets']:.2f} | {w['leak']:.2f} |"
-                      for w in r["window_leaks"]]
+                      "(ml/s): the inlet's backflow, the leaflets' own share of it (+ when they bulge toward the LV: "
+                      "the change of the volume below their LV-facing faces, and the rough estimate before, their mean "
+                      "axial displacement change times their projected area) and the leak, the backflow less the "
+                      "leaflets' share by their faces.", "",
+                      "| window (s) | aortic - LV pressure, mid-window (mmHg) | backflow | leaflets' share | rough | leak |",
+                      "|---|---|---|---|---|---|"]
+            lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['dp']:.1f} | {w['backflow']:.2f} | {w['leaflets']:.2f} | "
+                      f"{w['rough']:.2f} | {w['leak']:.2f} |" for w in r["window_leaks"]]
             # Volumes over all the windows (the closure's with them: a rate over those is no diastole's),
             # and the rate of the last LAST_WINDOWS, once the leaflets have settled into the load.
             windows = r["window_leaks"]
@@ -383,7 +402,7 @@ def main():
             end_leak = np.mean([w["leak"] for w in windows[-LAST_WINDOWS:]])
             lines += ["", f"Over the {len(windows)} windows ({windows[0]['t0']:.2f}-{windows[-1]['t1']:.2f} s): "
                       f"{volume('backflow'):.3f} ml back at the inlet, {volume('leaflets'):.3f} ml of it the leaflets' "
-                      f"own motion, {volume('leak'):.3f} ml leak. The last {LAST_WINDOWS} windows' leak: {end_leak:.2f} ml/s, "
+                      f"own motion ({volume('rough'):.3f} by the rough estimate), {volume('leak'):.3f} ml leak. The last {LAST_WINDOWS} windows' leak: {end_leak:.2f} ml/s, "
                       f"**{end_leak * DIASTOLE:.2f} ml per diastole** at that rate.", ""]
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
     # What a user wrote below the marker (when and how a run was made) outlives a rewrite.

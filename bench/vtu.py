@@ -42,11 +42,34 @@ def read_piece(file_name):
     return arrays
 
 
-def read(pattern):
-    """All pieces matching @p pattern (e.g. 'out/leaflet_0100.*.vtu'), merged: points and
-    point data concatenated (cells are not merged)."""
+def _pieces(pattern):
     pieces = [read_piece(f) for f in sorted(glob.glob(pattern))]
     if not pieces:
         raise FileNotFoundError(pattern)
+    return pieces
+
+
+def _merged(pieces):
     keys = [k for k in pieces[0] if k not in ("connectivity", "offsets", "types")]
     return {k: np.concatenate([p[k] for p in pieces]) for k in keys}
+
+
+def read(pattern):
+    """All pieces matching @p pattern (e.g. 'out/leaflet_0100.*.vtu'), merged: points and
+    point data concatenated (cells are not merged)."""
+    return _merged(_pieces(pattern))
+
+
+def read_tetrahedra(pattern):
+    """As read(), with the pieces' linear tetrahedra (VTK type 10) as one (cells, 4) array of
+    indices into the merged points. deal.II writes each cell's points apart, so a point shared by
+    cells appears once per cell."""
+    pieces = _pieces(pattern)
+    merged, cells, first_point = _merged(pieces), [], 0
+    for piece in pieces:
+        if not (piece["types"] == 10).all():
+            raise ValueError(f"{pattern}: expected linear tetrahedra (VTK type 10), found types {sorted(set(piece['types']))}")
+        cells.append(piece["connectivity"].reshape(-1, 4) + first_point)
+        first_point += len(piece["points"])
+    merged["tetrahedra"] = np.concatenate(cells)
+    return merged

@@ -7,5 +7,8 @@ foreach(_folder base fluid scene circulation structure coupling checkpoint image
   add_subdirectory(${_folder})
 endforeach()
 
-# The benches' command-line check, with Debian's python (the benches' interpreter).
-add_test(NAME bench/check_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_options.py)
+# The benches' own checks, with Debian's python (the benches' interpreter): their command line,
+# and the leaflets' swept volume of the sealing bench.
+foreach(_check check_options check_surface_volume)
+  add_test(NAME bench/${_check} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/${_check}.py)
+endforeach()
