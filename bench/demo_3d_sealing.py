@@ -319,9 +319,10 @@ def run(n, open_pocket=False, grad_div=None):
             sweep = leaflet_sweep(WORK / name, a, b)
             if sweep is None or abs(sweep[0] - a) > 1e-6 or abs(sweep[1] - b) > 1e-6:
                 continue
+            _, _, toward_aorta, rough = sweep
             backflow = mean_backflow(a + 1e-9, b) * WINDOW
-            row["window_leaks"].append(dict(t0=a, t1=b, backflow=backflow / WINDOW, leaflets=-sweep[2] / WINDOW,
-                                            rough=-sweep[3] / WINDOW, leak=(backflow + sweep[2]) / WINDOW,
+            row["window_leaks"].append(dict(t0=a, t1=b, backflow=backflow / WINDOW, leaflets=-toward_aorta / WINDOW,
+                                            rough=-rough / WINDOW, leak=(backflow + toward_aorta) / WINDOW,
                                             dp=np.interp(0.5 * (a + b), t, dp)))
     return row
 
