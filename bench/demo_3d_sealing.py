@@ -214,10 +214,10 @@ def leaflet_sweep(folder, since, until):
         names = [str(folder / name) for t, name in outputs[k] if t in (times[0], times[-1])]
         first, last = (read_output(name) for name in names)
         faces = ventricular_faces(str(folder / outputs[k][0][1]))
-        by_faces += sum(sign * surface_volume.volume_below(output["points"] + output["displacement"], faces)
-                        for sign, output in ((-1, first), (1, last)))
+        deformed = lambda output: output["points"] + output["displacement"]
+        by_faces += surface_volume.volume_below(deformed(last), faces) - surface_volume.volume_below(deformed(first), faces)
         shift.append((last["displacement"][:, 2] - first["displacement"][:, 2]).mean())
-        projection.append(last["points"][:, :2] + last["displacement"][:, :2])
+        projection.append(deformed(last)[:, :2])
     area = ConvexHull(np.vstack(projection)).volume
     return times[0], times[-1], by_faces, area * float(np.mean(shift))
 
