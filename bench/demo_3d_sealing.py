@@ -42,7 +42,6 @@ the inlet's backflow, the leaflets' own share of it, and the leak (backflow less
                              (from the repository root, after scripts/run-demo built the model)
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
-import functools
 import glob
 import json
 import re
@@ -51,10 +50,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, with_grad_div, without_excluded_region  # noqa: E402
+from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, with_grad_div, without_excluded_region, write_keeping_notes  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only", "--window-output"),
                   values={"--grids": numbers(int), "--leaflet-kernel": KERNEL_NAMES,
@@ -62,7 +60,7 @@ if __name__ == "__main__":
                           "--leaflet-points": ("nodes", "quadrature"), "--extend-from": float, "--start": float})
 # demo_3d_accuracy reads its options at import: after the check.
 import demo_3d_accuracy as study  # noqa: E402
-import surface_volume  # noqa: E402
+from leaflet_sweep import leaflet_sweep, window_leaks, window_table  # noqa: E402
 import vtu  # noqa: E402
 
 TAIL = 0.005
@@ -80,7 +78,6 @@ WINDOW = 0.01  # s: the settled backflow is also listed in pieces this long
 # own motion is taken out of each window's backflow (without it they write at the runs' ends only).
 WINDOW_OUTPUT = "--window-output" in sys.argv
 LAST_WINDOWS = 3  # the leak at the end of a windowed run: the mean of its last windows
-NOTES_MARKER = "<!-- notes: kept when the bench rewrites this file -->"
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
 END = option_value("--end", float, 0.62)
 # Under the full load the Driessen leaflets stiffen, and their thin-wall step limit falls below
@@ -180,48 +177,6 @@ def flux_split(folder, z0=SPLIT_PLANE):
                 band=flux[~lumen & ~pocket].sum())
 
 
-@functools.lru_cache(maxsize=None)
-def read_output(pvtu):
-    """One output's pieces with their cells, read once: each window's end is the next one's start."""
-    return vtu.read_tetrahedra(pvtu.replace(".pvtu", ".*.vtu"))
-
-
-@functools.lru_cache(maxsize=None)
-def ventricular_faces(pvtu):
-    """The leaflet's boundary triangles that face the LV (down, -z) in the reference configuration."""
-    output = read_output(pvtu)
-    reference = output["points"].astype(float)
-    return surface_volume.facing_down(reference, surface_volume.boundary_triangles(reference, output["tetrahedra"]))
-
-
-def leaflet_sweep(folder, since, until):
-    """How much blood the leaflets push toward the aorta between their first output at or after
-    `since` and their last at or before `until`: (t0, t1, ml by their faces, ml rough), negative when they bulge further
-    toward the LV (which the inlet reads as backflow without any passing the valve). By their faces: the
-    change of the volume between their LV-facing faces and the annulus plane (bench/surface_volume.py).
-    Rough, the estimate before: the mean change of the axial displacement over the output's points (one
-    set per cell, so cell-weighted) times the area of the three leaflets' deformed projection on the
-    annulus plane."""
-    outputs = {}
-    for k in (1, 2, 3):
-        pvd = (folder / f"leaflet-{k}.pvd").read_text()
-        outputs[k] = [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
-    times = [t for t, _ in outputs[1] if since - 1e-9 <= t <= until + 1e-9]
-    if len(times) < 2:
-        return None
-    shift, projection, by_faces = [], [], 0.0
-    for k in (1, 2, 3):
-        names = [str(folder / name) for t, name in outputs[k] if t in (times[0], times[-1])]
-        first, last = (read_output(name) for name in names)
-        faces = ventricular_faces(str(folder / outputs[k][0][1]))
-        deformed = lambda output: output["points"] + output["displacement"]
-        by_faces += surface_volume.volume_below(deformed(last), faces) - surface_volume.volume_below(deformed(first), faces)
-        shift.append((last["displacement"][:, 2] - first["displacement"][:, 2]).mean())
-        projection.append(deformed(last)[:, :2])
-    area = ConvexHull(np.vstack(projection)).volume
-    return times[0], times[-1], by_faces, area * float(np.mean(shift))
-
-
 def entry(text, name):
     """The number a scene text sets for the entry name (its first occurrence)."""
     return float(re.search(rf"set {re.escape(name)} *= *(\S+)", text).group(1))
@@ -313,17 +268,9 @@ def run(n, open_pocket=False, grad_div=None):
                             leak_rate=(backflow + toward_aorta) / (t1 - t0))
     # With the leaflets written once a window, each window from the start less their own motion in it.
     if WINDOW_OUTPUT:
-        row["window_leaks"] = []
-        for k in range(int((closed_end - START + 1e-9) // WINDOW)):
-            a, b = START + k * WINDOW, START + (k + 1) * WINDOW
-            sweep = leaflet_sweep(WORK / name, a, b)
-            if sweep is None or abs(sweep[0] - a) > 1e-6 or abs(sweep[1] - b) > 1e-6:
-                continue
-            _, _, toward_aorta, rough = sweep
-            backflow = mean_backflow(a + 1e-9, b) * WINDOW
-            row["window_leaks"].append(dict(t0=a, t1=b, backflow=backflow / WINDOW, leaflets=-toward_aorta / WINDOW,
-                                            rough=-rough / WINDOW, leak=(backflow + toward_aorta) / WINDOW,
-                                            dp=np.interp(0.5 * (a + b), t, dp)))
+        bounds = [(START + k * WINDOW, START + (k + 1) * WINDOW) for k in range(int((closed_end - START + 1e-9) // WINDOW))]
+        row["window_leaks"] = window_leaks(WORK / name, bounds, lambda a, b: mean_backflow(a + 1e-9, b) * (b - a),
+                                           lambda time: np.interp(time, t, dp))
     return row
 
 
@@ -392,10 +339,7 @@ def main():
                       "the change of the volume below their LV-facing faces, and the rough estimate before, their mean "
                       "axial displacement change times their projected area) and the leak, the backflow less the "
                       "leaflets' share by their faces.", "",
-                      "| window (s) | aortic - LV pressure, mid-window (mmHg) | backflow | leaflets' share | rough | leak |",
-                      "|---|---|---|---|---|---|"]
-            lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['dp']:.1f} | {w['backflow']:.2f} | {w['leaflets']:.2f} | "
-                      f"{w['rough']:.2f} | {w['leak']:.2f} |" for w in r["window_leaks"]]
+                      ] + window_table(r["window_leaks"])
             # Volumes over all the windows (the closure's with them: a rate over those is no diastole's),
             # and the rate of the last LAST_WINDOWS, once the leaflets have settled into the load.
             windows = r["window_leaks"]
@@ -406,11 +350,7 @@ def main():
                       f"own motion ({volume('rough'):.3f} by the rough estimate), {volume('leak'):.3f} ml leak. The last {LAST_WINDOWS} windows' leak: {end_leak:.2f} ml/s, "
                       f"**{end_leak * DIASTOLE:.2f} ml per diastole** at that rate.", ""]
     out = study.ROOT / "doc" / ("demo-3d-sealing" + SUFFIX.replace("_", "-") + ".md")
-    # What a user wrote below the marker (when and how a run was made) outlives a rewrite.
-    earlier = out.read_text() if out.exists() else ""
-    if NOTES_MARKER in earlier:
-        lines += [NOTES_MARKER + earlier.split(NOTES_MARKER, 1)[1].rstrip("\n"), ""]
-    out.write_text("\n".join(lines))
+    write_keeping_notes(out, lines)
     print("\n".join(lines))
 
 

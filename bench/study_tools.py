@@ -1,5 +1,5 @@
 """Helpers shared by the benches: the executables, a scene's short variant, the root scene without
-its excluded region or with another grad-div, flow volumes, the closing volume, the error-against-time plot,
+its excluded region or with another grad-div, flow volumes, the closing volume, a report that keeps its notes, the error-against-time plot,
 and the check of a bench's command line."""
 import os
 import re
@@ -132,6 +132,18 @@ def closing_volume(t, q, dt):
             volume = sum(max(0.0, -q[j]) * dt[j] for j in range(reversal, i))
             return volume, t[reversal], t[i]
     return None
+
+
+NOTES_MARKER = "<!-- notes: kept when the bench rewrites this file -->"
+
+
+def write_keeping_notes(path, lines):
+    """Writes the report lines to path, followed by what the earlier file held below NOTES_MARKER:
+    what a user wrote there (when and how a run was made) outlives a bench's rewrite."""
+    earlier = path.read_text() if path.exists() else ""
+    if NOTES_MARKER in earlier:
+        lines = lines + [NOTES_MARKER + earlier.split(NOTES_MARKER, 1)[1].rstrip("\n"), ""]
+    path.write_text("\n".join(lines))
 
 
 def plot_differences_against_time(rows, reference, series, name_of, file_name, xlabel, reference_name, marker="o"):
