@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""The benches' flow volumes (bench/study_tools.py flow_volumes, closing_volume) on a beat whose
+volumes are known in closed form. The flow: a forward half-sine A sin(pi t / T) over [0, T], a
+backward half-sine -B sin(pi (t - T) / tau) over [T, T + tau] (the closing flow) and then a steady
+leak -L (L < B / 5) to the end E. Expected, analytically:
+- forward volume 2 A T / pi; backward volume 2 B tau / pi + L (E - T - tau) (trapezoidal rule:
+  second order in the step);
+- reversal at T; closure, where the backflow falls below a fifth of its peak B (ISO 5840's split of
+  the regurgitant volume into closing and leakage volume), at T + tau (1 - asin(0.2) / pi);
+- closing volume B tau / pi (1 + sqrt(1 - 0.2^2)), the integral of the closing flow up to there
+  (closing_volume sums each step's flow times its step and detects the closure at a sample: its
+  error is bounded by one step's flow at the peak, B dt);
+- no closing volume for a flow with no forward part or no reversal.
+Each at three steps, within the rule's error of the closed forms (tolerances in the checks below),
+and the forward volume's error falling at the trapezoidal rule's second order."""
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
+from study_tools import closing_volume, flow_volumes  # noqa: E402
+
+A, T, B, TAU, L, E = 400.0, 0.3, 150.0, 0.02, 3.0, 0.5  # ml/s and s: the size of the 3D demo's beat
+
+
+def flow(t):
+    if t <= T:
+        return A * math.sin(math.pi * t / T)
+    if t <= T + TAU:
+        return -B * math.sin(math.pi * (t - T) / TAU)
+    return -L
+
+
+failures = 0
+
+
+def check(name, value, expected, tolerance):
+    global failures
+    ok = abs(value - expected) <= tolerance
+    failures += not ok
+    print(f"{'ok' if ok else 'FAILED'}: {name} {value:.6g} (expected {expected:.6g} within {tolerance:.2g})")
+
+
+forward_exact, backward_exact = 2 * A * T / math.pi, 2 * B * TAU / math.pi + L * (E - T - TAU)
+closure_exact = T + TAU * (1 - math.asin(0.2) / math.pi)
+closing_exact = B * TAU / math.pi * (1 + math.sqrt(1 - 0.2 ** 2))
+errors = []
+for steps in (2000, 4000, 8000):
+    dt = E / steps
+    t = [k * dt for k in range(steps + 1)]
+    q = [flow(x) for x in t]
+    forward, backward = flow_volumes(t, q)
+    # The flow is smooth but for the kinks at T, T + tau: second order away from them, first at them.
+    check(f"forward volume, dt {dt:g}", forward, forward_exact, 2e-3 * forward_exact * (2000 / steps))
+    check(f"backward volume, dt {dt:g}", backward, backward_exact, 2e-3 * backward_exact * (2000 / steps))
+    volume, reversal, closure = closing_volume(t, q, [dt] * len(t))
+    check(f"reversal, dt {dt:g}", reversal, T, 1.01 * dt)
+    check(f"closure, dt {dt:g}", closure, closure_exact, 1.01 * dt)
+    check(f"closing volume, dt {dt:g}", volume, closing_exact, B * dt)
+    errors.append(abs(forward - forward_exact))
+check("forward volume's convergence rate", math.log2(errors[0] / errors[2]) / 2, 2, 0.3)
+
+# Nothing to close: no forward flow at all, or forward flow that never reverses.
+t = [k * 1e-3 for k in range(101)]
+for name, q in (("no forward flow", [-1.0] * len(t)), ("no reversal", [math.sin(math.pi * x) + 0.1 for x in t])):
+    result = closing_volume(t, q, [1e-3] * len(t))
+    ok = result is None
+    failures += not ok
+    print(f"{'ok' if ok else 'FAILED'}: {name} -> {result}")
+sys.exit(1 if failures else 0)
