@@ -52,7 +52,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, with_grad_div, without_excluded_region, write_keeping_notes  # noqa: E402
+from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, LOADED_LEAFLET_STEPS, with_grad_div, without_excluded_region, write_keeping_notes  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only", "--window-output"),
                   values={"--grids": numbers(int), "--leaflet-kernel": KERNEL_NAMES,
@@ -80,11 +80,7 @@ WINDOW_OUTPUT = "--window-output" in sys.argv
 LAST_WINDOWS = 3  # the leak at the end of a windowed run: the mean of its last windows
 # --end T: a longer window (the leaflets take about 35 ms to settle under the load).
 END = option_value("--end", float, 0.62)
-# Under the full load the Driessen leaflets stiffen, and their thin-wall step limit falls below
-# the demo study's steps (at n = 8, 1.7e-4 s against dt = 2e-4 s after 5 ms). Half the study's
-# steps, shrinking as h^(3/2). Once the fibres are fully stretched (c 1-3 MPa) these are still
-# 0.7-1.1 times the re-estimated limit and the runs warn (doc/results.md).
-TIME_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
+TIME_STEPS = dict(LOADED_LEAFLET_STEPS)
 # --dt DT: this step on every grid instead (to tell the step's share of what a run does).
 DT = option_value("--dt", float)
 if DT is not None:

@@ -1,6 +1,7 @@
-"""How much blood a run's leaflets push toward the aorta between two of their outputs: by their
-LV-facing faces (bench/surface_volume.py) and by the rough estimate of the benches before. Shared by
-bench/demo_3d_sealing.py and bench/demo_3d_beat.py."""
+"""What a 3D run's leaflet outputs tell: how much blood the leaflets push toward the aorta between
+two of them (by their LV-facing faces, bench/surface_volume.py, and by the rough estimate of the
+benches before), the leak windows that follow from it, and how far the leaflets have parted from
+the axis. Shared by bench/demo_3d_sealing.py and bench/demo_3d_beat.py."""
 import functools
 import re
 
@@ -9,6 +10,28 @@ from scipy.spatial import ConvexHull
 
 import surface_volume
 import vtu
+
+
+LEAFLETS = (1, 2, 3)
+
+
+def leaflet_outputs(folder, k):
+    """leaflet-k's outputs in a run's folder: (time, file name) from its .pvd."""
+    pvd = (folder / f"leaflet-{k}.pvd").read_text()
+    return [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
+
+
+def free_radius(folder, time):
+    """The radius of the disc about the axis (x = y = 0) that no leaflet covers at their output
+    at `time`: the smallest distance of their deformed points from the axis. 0 while they meet
+    there, as meshed; pi r^2 is the least geometric orifice once they part."""
+    radii = []
+    for k in LEAFLETS:
+        name = next(name for t, name in leaflet_outputs(folder, k) if abs(t - time) < 1e-9)
+        output = read_output(str(folder / name))
+        deformed = output["points"] + output["displacement"]
+        radii.append(np.hypot(deformed[:, 0], deformed[:, 1]).min())
+    return min(radii)
 
 
 @functools.lru_cache(maxsize=None)
@@ -33,15 +56,12 @@ def leaflet_sweep(folder, since, until):
     Rough, the estimate before: the mean change of the axial displacement over the output's points (one
     set per cell, so cell-weighted) times the area of the three leaflets' deformed projection on the
     annulus plane."""
-    outputs = {}
-    for k in (1, 2, 3):
-        pvd = (folder / f"leaflet-{k}.pvd").read_text()
-        outputs[k] = [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
+    outputs = {k: leaflet_outputs(folder, k) for k in LEAFLETS}
     times = [t for t, _ in outputs[1] if since - 1e-9 <= t <= until + 1e-9]
     if len(times) < 2:
         return None
     shift, projection, by_faces = [], [], 0.0
-    for k in (1, 2, 3):
+    for k in LEAFLETS:
         names = [str(folder / name) for t, name in outputs[k] if t in (times[0], times[-1])]
         first, last = (read_output(name) for name in names)
         faces = ventricular_faces(str(folder / outputs[k][0][1]))

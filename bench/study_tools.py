@@ -17,6 +17,14 @@ def executable(name):
     return Path(os.environ.get(BINARY_VARIABLES[name], ROOT / "build" / "app" / name))
 
 
+# The 3D demo's step at n x n x 2n cells once the leaflets carry a load. Under the full diastolic
+# load the Driessen leaflets stiffen, and their thin-wall step limit falls below the accuracy study's
+# steps (at n = 8, 1.7e-4 s against dt = 2e-4 s after 5 ms). Half the study's steps, shrinking as
+# h^(3/2). Once the fibres are fully stretched (c 1-3 MPa) these are still 0.7-1.1 times the
+# re-estimated limit and the runs warn (doc/results.md).
+LOADED_LEAFLET_STEPS = {8: 1e-4, 12: 6.25e-5, 16: 4e-5}
+
+
 def numbers(kind):
     """A parser of a comma-separated list of kind (int or float) values, such as 8,12,16."""
     def parse(text):

@@ -1,0 +1,227 @@
+#!/usr/bin/python3
+"""The 3D valve through systole and its closure from open: `prm/aortic_root_demo.prm` on its own
+grid (n = 8) from the demo's start (t = 0.05 s, the valve meshed closed and at rest, LV 63 mmHg,
+Windkessel 80 mmHg) on through the opening, the ejection and the closure to --end, with every
+field written once per 10 ms.
+
+From the inlet flow Q_in (+ toward the aorta) and the pressures: the opening (LV above aortic),
+the forward volume, the peak flow, speed and pressures, the end of ejection (aortic above LV
+again), the closing volume (study_tools.closing_volume, as ISO 5840 defines it: the backflow from
+the flow's reversal to the closure, when the backflow has fallen below a fifth of its peak) and
+how much of it was the leaflets' own sweep (bench/leaflet_sweep.py, by their LV-facing faces),
+and, in 10 ms windows from the reversal on, the inlet's backflow, the leaflets' share of it and
+the leak through the closed valve (the backflow less that share). The regurgitant volume of the
+run is the closing volume plus the leak after the closure. Bounded: the largest elastic energies,
+node speeds and the leaflets' step limit against dt. Writes doc/demo-3d-beat.md (with options:
+doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flows as a PNG
+(scripts/plot-hemodynamics).
+
+    bench/demo_3d_beat.py [--reuse] [--end 0.42] [--dt 1e-4] [--grad-div 100] [--leaflet-points quadrature]
+                          (from the repository root, after scripts/run-demo built the model)
+
+--end T: the run's end (0.42 s if not given; the LV pressure falls below the aortic near 0.30 s).
+--dt DT: the step (1e-4 s if not given: under the full load the leaflets' step limit falls below the
+demo's 2e-4 s, bench/demo_3d_sealing.py). --grad-div G: Fluid/Grad-div stabilization (the scene's 10
+if not given). --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3 times the
+cost per step) instead of their nodes (the scene). --reuse: a completed run of the same settings
+is read instead of run again. About 0.7 s per step with the nodes on this machine's 2 cores
+(0.05-0.42 s at 1e-4 s: about 45 minutes).
+"""
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from study_tools import (check_options, closing_volume, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS,  # noqa: E402
+                         option_value, with_grad_div, write_keeping_notes)
+if __name__ == "__main__":
+    check_options(__doc__, flags=("--reuse",),
+                  values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
+                          "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES})
+import demo_3d_accuracy as study  # noqa: E402
+from leaflet_sweep import free_radius, leaflet_sweep, window_leaks, window_table  # noqa: E402
+
+GRID = int(option_value("--grid", tuple(map(str, LOADED_LEAFLET_STEPS)), "8"))  # the demo's: 8
+END = option_value("--end", float, 0.42)
+DT = option_value("--dt", float, LOADED_LEAFLET_STEPS[GRID])
+KERNEL = option_value("--leaflet-kernel", KERNEL_NAMES)  # the scene's: IB_6
+GRAD_DIV = option_value("--grad-div", float)
+LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
+WINDOW = 0.01  # s: the fields' output interval, and the leak's windows
+LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
+MMHG = 1333.22  # dyn/cm^2
+CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
+SUFFIX = ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
+          + (f"_to{END:g}" if END != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
+          + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
+          + ("_quadrature" if LEAFLET_POINTS == "quadrature" else ""))
+WORK = study.ROOT / "output" / ("bench_demo_3d_beat" + SUFFIX)
+DOC = "demo-3d-beat" + SUFFIX.replace("_", "-")
+
+
+def beat_scene():
+    """The demo's scene with this bench's end, step, output interval, grad-div and leaflet points."""
+    text = study.scene(GRID, DT, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL)
+    text = text.replace("set Field output interval = 0", f"set Field output interval = {round(WINDOW / DT)}")
+    if GRAD_DIV is not None:
+        text = with_grad_div(text, GRAD_DIV)
+    if LEAFLET_POINTS == "quadrature":
+        text, count = re.subn(r"set Coupling points *= *nodes", "set Coupling points = quadrature", text)
+        assert count == 3, "the scene does not couple its three leaflets at their nodes"
+    return text
+
+
+def column(rows, name):
+    return np.array([float(r[name]) for r in rows])
+
+
+def largest(rows, part_prefix, quantity):
+    """The largest value of <part>_<quantity> over the run and the parts whose name starts with part_prefix."""
+    names = [k for k in rows[0] if k.startswith(part_prefix) and k.endswith("_" + quantity)]
+    return max(column(rows, k).max() for k in names)
+
+
+def first_time(t, condition, after=-np.inf):
+    """The first time after `after` at which condition holds, or None."""
+    hits = [i for i in range(len(t)) if t[i] > after and condition[i]]
+    return t[hits[0]] if hits else None
+
+
+def opening_windows(folder, outputs, t, gradient, backflow_volume, density):
+    """Per window between the fields' outputs while the flow is forward: the mean flow (ml/s), the mean
+    pressure drop from inlet to outlet (mmHg), the effective orifice area that flow and drop give by
+    Bernoulli's steady jet, Q / sqrt(2 dp / rho) (cm^2; the clinical Gorlin / continuity measure,
+    which the flow's acceleration makes an underestimate early in the ejection), and at the window's
+    end the radius of the disc about the axis free of leaflets with its area (the least geometric
+    orifice)."""
+    rows = []
+    for a, b in zip(outputs[:-1], outputs[1:]):
+        flow = -backflow_volume(a, b) / (b - a)
+        if flow <= 0:
+            if rows:
+                break
+            continue
+        drop = float(np.mean(gradient[(t > a + 1e-9) & (t <= b + 1e-9)]))
+        radius = free_radius(folder, b)
+        rows.append(dict(t0=a, t1=b, flow=flow, drop=drop, radius=radius, disc=np.pi * radius ** 2,
+                         area=flow / np.sqrt(2 * drop * MMHG / density) if drop > 0 else None))
+    return rows
+
+
+def analyse(rows, folder, density):
+    t, q, dt = column(rows, "time"), column(rows, "Q_in"), column(rows, "dt")
+    # The pressures across the valve: the inlet's (the LV's less the source resistance's drop) and the outlet's.
+    lv, aortic = column(rows, "P_in"), column(rows, "P_out")
+    forward, backward = flow_volumes(list(t), list(q))
+    result = dict(forward=forward, backward=backward, peak_flow=q.max(), t_peak_flow=t[q.argmax()],
+                  peak_speed=column(rows, "max_velocity").max(), peak_lv=column(rows, "P_LV").max(), peak_inlet=lv.max(), peak_aortic=aortic.max(),
+                  end_aortic=aortic[-1], opens=first_time(t, lv >= aortic),
+                  displacement=largest(rows, "leaflet-", "max_displacement"),
+                  leaflet_speed=largest(rows, "leaflet-", "max_velocity"),
+                  leaflet_energy=largest(rows, "leaflet-", "elastic_energy"),
+                  wall_energy=largest(rows, "wall", "elastic_energy"), wall_displacement=largest(rows, "wall", "max_displacement"))
+    limits = np.min([column(rows, k) for k in rows[0] if k.startswith("leaflet-") and k.endswith("_step_limit")], axis=0)
+    result.update(step_limit=limits.min(), below_dt=float(np.mean(limits < dt)))
+    result["ejection_end"] = first_time(t, aortic > lv, after=result["t_peak_flow"])
+    # The volume through the inlet between two times (+ backward), trapezoidal as flow_volumes.
+    backflow_volume = lambda a, b: -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1])
+                                        for i in range(1, len(t)) if a + 1e-9 < t[i] <= b + 1e-9)
+    outputs = np.arange(t[0], END + 1e-9, WINDOW)  # the fields' times
+    result["opening"] = opening_windows(folder, outputs, t, lv - aortic, backflow_volume, density)
+    closing = closing_volume(list(t), list(q), list(dt))
+    if closing is None:
+        return result
+    volume, reversal, closure = closing
+    result.update(closing=volume, reversal=reversal, closure=closure)
+    sweep = leaflet_sweep(folder, reversal, closure)
+    if sweep is not None:
+        t0, t1, toward_aorta, _ = sweep
+        result["closing_sweep"] = dict(t0=t0, t1=t1, backflow=backflow_volume(t0, t1), leaflets=-toward_aorta)
+    # 10 ms windows between the leaflets' outputs, from the one holding the reversal to the end.
+    bounds = [(a, b) for a, b in zip(outputs[:-1], outputs[1:]) if b > reversal]
+    result["windows"] = window_leaks(folder, bounds, backflow_volume, lambda time: np.interp(time, t, aortic - lv))
+    after = [w for w in result["windows"] if w["t0"] >= closure - 1e-9]
+    if after:
+        result.update(leak_after=sum(w["leak"] for w in after) * WINDOW, after_from=after[0]["t0"],
+                      end_leak_rate=np.mean([w["leak"] for w in after[-LAST_WINDOWS:]]))
+    return result
+
+
+def report(summary, r):
+    points = "nodes" if LEAFLET_POINTS == "nodes" else "Gauss points (Point density 2)"
+    lines = ["# The 3D valve through systole and its closure", "",
+             f"`bench/demo_3d_beat.py{' ' + ' '.join(sys.argv[1:]) if sys.argv[1:] else ''}`: `prm/aortic_root_demo.prm` on its "
+             f"{GRID} x {GRID} x {2 * GRID} Q2 cells from 0.05 s (the valve meshed closed and at rest) to {END:g} s, dt {DT:g} s, "
+             f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}, "
+             f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
+             f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / round((END - 0.05) / DT):.2f} s per step).", "",
+             f"![pressures, flows and leaflet displacement]({DOC}.png)", "",
+             "| quantity | value |", "|---|---|"]
+    row = lambda name, value: lines.append(f"| {name} | {value} |")
+    row("valve opens (inlet pressure above the outlet's)", f"{r['opens']:.4f} s" if r["opens"] is not None else "not in the run")
+    row("forward volume (ml)", f"{r['forward']:.2f}")
+    row("peak flow (ml/s)", f"{r['peak_flow']:.1f} at {r['t_peak_flow']:.3f} s")
+    row("peak speed (cm/s)", f"{r['peak_speed']:.0f}")
+    row("peak pressure: LV / inlet / outlet (aortic) (mmHg)", f"{r['peak_lv']:.1f} / {r['peak_inlet']:.1f} / {r['peak_aortic']:.1f}")
+    row("ejection ends (outlet pressure above the inlet's)", f"{r['ejection_end']:.4f} s" if r["ejection_end"] is not None else "not in the run")
+    if "closing" in r:
+        row("flow reverses, valve closed (backflow under a fifth of its peak)", f"{r['reversal']:.4f} s, {r['closure']:.4f} s")
+        row("closing volume (ml)", f"{r['closing']:.3f}")
+        if "closing_sweep" in r:
+            s = r["closing_sweep"]
+            row(f"of it, between the leaflets' outputs at {s['t0']:.2f} and {s['t1']:.2f} s: backflow / the leaflets' own sweep (ml)",
+                f"{s['backflow']:.3f} / {s['leaflets']:.3f}")
+    else:
+        row("closing volume", "no reversal and closure in the run")
+    if "leak_after" in r:
+        row(f"leak after the closure, {r['after_from']:.2f}-{END:g} s (ml)", f"{r['leak_after']:.3f}")
+        row(f"leak rate, the last {LAST_WINDOWS} windows (ml/s)", f"{r['end_leak_rate']:.2f}")
+        extrapolated = r["end_leak_rate"] * (CLOSED_UNTIL - END)
+        row(f"regurgitant volume: closing + leak to {END:g} s + the end rate to {CLOSED_UNTIL} s (ml)",
+            f"{r['closing']:.3f} + {r['leak_after']:.3f} + {extrapolated:.3f} = **{r['closing'] + r['leak_after'] + extrapolated:.2f}**")
+    row("aortic pressure at the end (mmHg)", f"{r['end_aortic']:.1f}")
+    row("largest leaflet displacement (cm) / node speed (cm/s)", f"{r['displacement']:.3f} / {r['leaflet_speed']:.0f}")
+    row("largest wall displacement (cm)", f"{r['wall_displacement']:.3f}")
+    row("largest elastic energy, a leaflet / the wall (erg)", f"{r['leaflet_energy']:.0f} / {r['wall_energy']:.0f}")
+    row("the leaflets' step limit: lowest (s), steps with dt above it", f"{r['step_limit']:.2g}, {100 * r['below_dt']:.0f} %")
+    if r.get("opening"):
+        lines += ["", f"The opening, {WINDOW * 1000:.0f} ms windows while the flow is forward: the mean flow and pressure drop "
+                  "from inlet to outlet, the effective orifice area they give, Q / sqrt(2 dp / rho) (Bernoulli's steady jet, "
+                  "the clinical measure; the flow's acceleration makes it read low early on), and at the window's end the "
+                  "disc about the axis that no leaflet covers (the leaflets' smallest distance from the axis; 0 as meshed, "
+                  "closed).", "",
+                  "| window (s) | flow (ml/s) | pressure drop (mmHg) | effective orifice area (cm^2) | free radius (cm) | free disc (cm^2) |",
+                  "|---|---|---|---|---|---|"]
+        lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['flow']:.1f} | {w['drop']:.1f} | "
+                  + (f"{w['area']:.2f}" if w["area"] is not None else "") + f" | {w['radius']:.2f} | {w['disc']:.2f} |"
+                  for w in r["opening"]]
+    if r.get("windows"):
+        lines += ["", f"{WINDOW * 1000:.0f} ms windows from the one holding the flow's reversal (ml/s): the inlet's backflow, "
+                  "the leaflets' own share of it (+ when they sweep or bulge toward the LV: the change of the volume below "
+                  "their LV-facing faces; rough: the estimate of bench/demo_3d_sealing.py before) and the leak, the backflow "
+                  "less the share by the faces. Before the closure the \"leak\" holds the closing flow between the leaflets.", ""]
+        lines += window_table(r["windows"])
+    lines.append("")
+    return lines
+
+
+def main():
+    text = beat_scene()
+    name = study.tag(GRID, DT)
+    summary, _, rows = study.run_scene(text, WORK, name)
+    if summary["status"] != "completed":
+        sys.exit(f"bench/demo_3d_beat.py: the run did not complete ({summary['status']}: "
+                 f"{summary.get('error', '').strip()[:300]}); see {WORK / name}.log")
+    density = float(re.search(r"set Density *= *(\S+)", text).group(1))
+    lines = report(summary, analyse(rows, WORK / name, density))
+    subprocess.run([str(study.ROOT / "scripts" / "plot-hemodynamics"), str(WORK / name),
+                    str(study.ROOT / "doc" / f"{DOC}.png")], check=True)
+    write_keeping_notes(study.ROOT / "doc" / f"{DOC}.md", lines)
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
