@@ -27,6 +27,7 @@ cost per step) instead of their nodes (the scene). --reuse: a completed run of t
 is read instead of run again. About 0.7 s per step with the nodes on this machine's 2 cores
 (0.05-0.42 s at 1e-4 s: about 45 minutes).
 """
+import csv
 import re
 import subprocess
 import sys
@@ -129,9 +130,14 @@ def analyse(rows, folder, density):
     # The volume through the inlet between two times (+ backward), trapezoidal as flow_volumes.
     backflow_volume = lambda a, b: -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1])
                                         for i in range(1, len(t)) if a + 1e-9 < t[i] <= b + 1e-9)
-    outputs = np.arange(t[0], END + 1e-9, WINDOW)  # the fields' times
+    outputs = np.arange(t[0], t[-1] + 1e-9, WINDOW)  # the fields' times
     result["opening"] = opening_windows(folder, outputs, t, lv - aortic, backflow_volume, density)
-    closing = closing_volume(list(t), list(q), list(dt))
+    if result["ejection_end"] is None:
+        return result
+    # The closure follows the end of the ejection: from there the flow decelerates, reverses and
+    # stops (a dip of a choked valve's flow under a forward gradient is no closure).
+    k = int(np.searchsorted(t, result["ejection_end"]))
+    closing = closing_volume(list(t[k:]), list(q[k:]), list(dt[k:]))
     if closing is None:
         return result
     volume, reversal, closure = closing
@@ -157,7 +163,11 @@ def report(summary, r):
              f"{GRID} x {GRID} x {2 * GRID} Q2 cells from 0.05 s (the valve meshed closed and at rest) to {END:g} s, dt {DT:g} s, "
              f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}, "
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
-             f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / round((END - 0.05) / DT):.2f} s per step).", "",
+             f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step).", ""]
+    if summary["status"] != "completed":
+        lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
+                  + summary.get("error", "").split("\n")[0].strip() + " The figures below are those up to there.", ""]
+    lines += [
              f"![pressures, flows and leaflet displacement]({DOC}.png)", "",
              "| quantity | value |", "|---|---|"]
     row = lambda name, value: lines.append(f"| {name} | {value} |")
@@ -175,7 +185,7 @@ def report(summary, r):
             row(f"of it, between the leaflets' outputs at {s['t0']:.2f} and {s['t1']:.2f} s: backflow / the leaflets' own sweep (ml)",
                 f"{s['backflow']:.3f} / {s['leaflets']:.3f}")
     else:
-        row("closing volume", "no reversal and closure in the run")
+        row("closing volume", "no end of the ejection, reversal and closure in the run")
     if "leak_after" in r:
         row(f"leak after the closure, {r['after_from']:.2f}-{END:g} s (ml)", f"{r['leak_after']:.3f}")
         row(f"leak rate, the last {LAST_WINDOWS} windows (ml/s)", f"{r['end_leak_rate']:.2f}")
@@ -212,9 +222,13 @@ def main():
     text = beat_scene()
     name = study.tag(GRID, DT)
     summary, _, rows = study.run_scene(text, WORK, name)
+    series = WORK / name / "timeseries.csv"
     if summary["status"] != "completed":
-        sys.exit(f"bench/demo_3d_beat.py: the run did not complete ({summary['status']}: "
-                 f"{summary.get('error', '').strip()[:300]}); see {WORK / name}.log")
+        # A run the stability guard stopped still tells what happened up to there.
+        if summary["status"] == "missing" or not series.exists():
+            sys.exit(f"bench/demo_3d_beat.py: the run did not start or wrote nothing ({summary['status']}); "
+                     f"see {WORK / name}.log")
+        rows = list(csv.DictReader(open(series)))
     density = float(re.search(r"set Density *= *(\S+)", text).group(1))
     lines = report(summary, analyse(rows, WORK / name, density))
     subprocess.run([str(study.ROOT / "scripts" / "plot-hemodynamics"), str(WORK / name),

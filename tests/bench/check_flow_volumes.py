@@ -19,6 +19,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
 from study_tools import closing_volume, flow_volumes  # noqa: E402
+from checks import check, exit_status, verdict  # noqa: E402
 
 A, T, B, TAU, L, E = 400.0, 0.3, 150.0, 0.02, 3.0, 0.5  # ml/s and s: the size of the 3D demo's beat
 
@@ -31,14 +32,6 @@ def flow(t):
     return -L
 
 
-failures = 0
-
-
-def check(name, value, expected, tolerance):
-    global failures
-    ok = abs(value - expected) <= tolerance
-    failures += not ok
-    print(f"{'ok' if ok else 'FAILED'}: {name} {value:.6g} (expected {expected:.6g} within {tolerance:.2g})")
 
 
 forward_exact, backward_exact = 2 * A * T / math.pi, 2 * B * TAU / math.pi + L * (E - T - TAU)
@@ -64,7 +57,5 @@ check("forward volume's convergence rate", math.log2(errors[0] / errors[2]) / 2,
 t = [k * 1e-3 for k in range(101)]
 for name, q in (("no forward flow", [-1.0] * len(t)), ("no reversal", [math.sin(math.pi * x) + 0.1 for x in t])):
     result = closing_volume(t, q, [1e-3] * len(t))
-    ok = result is None
-    failures += not ok
-    print(f"{'ok' if ok else 'FAILED'}: {name} -> {result}")
-sys.exit(1 if failures else 0)
+    verdict(f"{name} -> {result}", result is None)
+exit_status()

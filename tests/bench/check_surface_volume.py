@@ -14,6 +14,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
 from surface_volume import boundary_triangles, enclosed_volume, facing_down, volume_below  # noqa: E402
+from checks import check, exit_status  # noqa: E402
 
 # The six tetrahedra of a cube along its 0-7 diagonal (corner k at (k & 1, k >> 1 & 1, k >> 2 & 1)).
 KUHN = ((0, 1, 3, 7), (0, 1, 5, 7), (0, 2, 3, 7), (0, 2, 6, 7), (0, 4, 5, 7), (0, 4, 6, 7))
@@ -31,14 +32,6 @@ def plate(n, thickness=0.1):
     return np.array(points), np.array(cells)
 
 
-failures = 0
-
-
-def check(what, value, expected, tolerance):
-    global failures
-    ok = abs(value - expected) <= tolerance
-    failures += not ok
-    print(f"{'ok' if ok else 'FAILED'}: {what}: {value:.12g} (expected {expected:.12g})")
 
 
 for n in (4, 8):
@@ -66,4 +59,4 @@ for n in (8, 16, 32):
 for coarse, fine in zip(errors, errors[1:]):
     check("bubble: convergence rate", np.log2(abs(coarse / fine)), 2.0, 0.1)
 
-sys.exit(1 if failures else 0)
+exit_status()
