@@ -43,7 +43,7 @@ if __name__ == "__main__":
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
                           "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES})
 import demo_3d_accuracy as study  # noqa: E402
-from leaflet_sweep import free_radius, leaflet_sweep, window_leaks, window_table  # noqa: E402
+from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
 
 GRID = int(option_value("--grid", tuple(map(str, LOADED_LEAFLET_STEPS)), "8"))  # the demo's: 8
 END = option_value("--end", float, 0.42)
@@ -91,24 +91,28 @@ def first_time(t, condition, after=-np.inf):
     return t[hits[0]] if hits else None
 
 
-def opening_windows(folder, outputs, t, gradient, backflow_volume, density):
-    """Per window between the fields' outputs while the flow is forward: the mean flow (ml/s), the mean
+def opening_windows(folder, outputs, t, gradient, backflow_volume, density, at):
+    """Per window between the fields' outputs from the first with forward flow while the inlet's
+    pressure is above the outlet's: the mean flow (ml/s), the mean
     pressure drop from inlet to outlet (mmHg), the effective orifice area that flow and drop give by
     Bernoulli's steady jet, Q / sqrt(2 dp / rho) (cm^2; the clinical Gorlin / continuity measure,
     which the flow's acceleration makes an underestimate early in the ejection), and at the window's
     end the radius of the disc about the axis free of leaflets with its area (the least geometric
-    orifice)."""
+    orifice), the leaflets' highest point, their fibre stretch's 99th percentile and their largest
+    von Mises stress, and from the time series at(name, time) the wall's elastic energy and the
+    fluid's largest speed at the window's end."""
     rows = []
     for a, b in zip(outputs[:-1], outputs[1:]):
         flow = -backflow_volume(a, b) / (b - a)
-        if flow <= 0:
-            if rows:
-                break
-            continue
         drop = float(np.mean(gradient[(t > a + 1e-9) & (t <= b + 1e-9)]))
-        radius = free_radius(folder, b)
-        rows.append(dict(t0=a, t1=b, flow=flow, drop=drop, radius=radius, disc=np.pi * radius ** 2,
-                         area=flow / np.sqrt(2 * drop * MMHG / density) if drop > 0 else None))
+        if not rows and flow <= 0:
+            continue  # not yet open
+        if drop <= 0:
+            break  # the ejection has ended
+        shape = leaflet_shape(folder, b)
+        rows.append(dict(t0=a, t1=b, flow=flow, drop=drop, disc=np.pi * shape["free_radius"] ** 2, **shape,
+                         wall_energy=at("wall_elastic_energy", b), speed=at("max_velocity", b),
+                         area=flow / np.sqrt(2 * drop * MMHG / density) if flow > 0 else None))
     return rows
 
 
@@ -131,7 +135,9 @@ def analyse(rows, folder, density):
     backflow_volume = lambda a, b: -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1])
                                         for i in range(1, len(t)) if a + 1e-9 < t[i] <= b + 1e-9)
     outputs = np.arange(t[0], t[-1] + 1e-9, WINDOW)  # the fields' times
-    result["opening"] = opening_windows(folder, outputs, t, lv - aortic, backflow_volume, density)
+    at = lambda name, time: float(np.interp(time, t, column(rows, name)))
+    result["opening"] = opening_windows(folder, outputs, t, lv - aortic, backflow_volume, density, at)
+    result["rest_top"] = leaflet_shape(folder, outputs[0])["top"]
     if result["ejection_end"] is None:
         return result
     # The closure follows the end of the ejection: from there the flow decelerates, reverses and
@@ -158,8 +164,9 @@ def analyse(rows, folder, density):
 
 def report(summary, r):
     points = "nodes" if LEAFLET_POINTS == "nodes" else "Gauss points (Point density 2)"
+    options = [a for a in sys.argv[1:] if a != "--reuse"]  # --reuse reads the same run's figures again
     lines = ["# The 3D valve through systole and its closure", "",
-             f"`bench/demo_3d_beat.py{' ' + ' '.join(sys.argv[1:]) if sys.argv[1:] else ''}`: `prm/aortic_root_demo.prm` on its "
+             f"`bench/demo_3d_beat.py{' ' + ' '.join(options) if options else ''}`: `prm/aortic_root_demo.prm` on its "
              f"{GRID} x {GRID} x {2 * GRID} Q2 cells from 0.05 s (the valve meshed closed and at rest) to {END:g} s, dt {DT:g} s, "
              f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}, "
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
@@ -198,15 +205,17 @@ def report(summary, r):
     row("largest elastic energy, a leaflet / the wall (erg)", f"{r['leaflet_energy']:.0f} / {r['wall_energy']:.0f}")
     row("the leaflets' step limit: lowest (s), steps with dt above it", f"{r['step_limit']:.2g}, {100 * r['below_dt']:.0f} %")
     if r.get("opening"):
-        lines += ["", f"The opening, {WINDOW * 1000:.0f} ms windows while the flow is forward: the mean flow and pressure drop "
+        lines += ["", f"The opening, {WINDOW * 1000:.0f} ms windows from the first forward flow while the inlet's pressure is above the outlet's: the mean flow and pressure drop "
                   "from inlet to outlet, the effective orifice area they give, Q / sqrt(2 dp / rho) (Bernoulli's steady jet, "
                   "the clinical measure; the flow's acceleration makes it read low early on), and at the window's end the "
                   "disc about the axis that no leaflet covers (the leaflets' smallest distance from the axis; 0 as meshed, "
-                  "closed).", "",
-                  "| window (s) | flow (ml/s) | pressure drop (mmHg) | effective orifice area (cm^2) | free radius (cm) | free disc (cm^2) |",
-                  "|---|---|---|---|---|---|"]
+                  "closed; no area where the flow is backward), the leaflets' highest point (z; at rest "
+                  f"{r['rest_top']:.2f} cm), the 99th percentile of their fibre stretch, their largest von Mises stress, the wall's elastic energy and the fluid's largest speed.", "",
+                  "| window (s) | flow (ml/s) | pressure drop (mmHg) | effective orifice area (cm^2) | free radius (cm) | free disc (cm^2) "
+                  "| highest point (cm) | fibre stretch, 99th percentile | largest von Mises (kPa) | wall energy (erg) | largest speed (cm/s) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['flow']:.1f} | {w['drop']:.1f} | "
-                  + (f"{w['area']:.2f}" if w["area"] is not None else "") + f" | {w['radius']:.2f} | {w['disc']:.2f} |"
+                  + (f"{w['area']:.2f}" if w["area"] is not None else "") + f" | {w['free_radius']:.2f} | {w['disc']:.2f} | {w['top']:.2f} | {w['stretch']:.3f} | {w['von_mises']:.0f} | {w['wall_energy']:.0f} | {w['speed']:.0f} |"
                   for w in r["opening"]]
     if r.get("windows"):
         lines += ["", f"{WINDOW * 1000:.0f} ms windows from the one holding the flow's reversal (ml/s): the inlet's backflow, "

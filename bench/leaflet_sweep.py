@@ -21,17 +21,21 @@ def leaflet_outputs(folder, k):
     return [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
 
 
-def free_radius(folder, time):
-    """The radius of the disc about the axis (x = y = 0) that no leaflet covers at their output
-    at `time`: the smallest distance of their deformed points from the axis. 0 while they meet
-    there, as meshed; pi r^2 is the least geometric orifice once they part."""
-    radii = []
+def leaflet_shape(folder, time):
+    """The three leaflets at their output at `time`: the radius of the disc about the axis (x = y = 0)
+    that none covers (their deformed points' smallest distance from it: 0 while they meet there, as
+    meshed; pi r^2 is the least geometric orifice once they part), their highest deformed point (z,
+    cm), the 99th percentile of their fibre stretch and their largest von Mises stress (kPa)."""
+    deformed, stretch, stress = [], [], []
     for k in LEAFLETS:
         name = next(name for t, name in leaflet_outputs(folder, k) if abs(t - time) < 1e-9)
         output = read_output(str(folder / name))
-        deformed = output["points"] + output["displacement"]
-        radii.append(np.hypot(deformed[:, 0], deformed[:, 1]).min())
-    return min(radii)
+        deformed.append(output["points"] + output["displacement"])
+        stretch.append(output["fibre_stretch"])
+        stress.append(output["von_Mises_kPa"])
+    deformed = np.vstack(deformed)
+    return dict(free_radius=float(np.hypot(deformed[:, 0], deformed[:, 1]).min()), top=float(deformed[:, 2].max()),
+                stretch=float(np.percentile(np.concatenate(stretch), 99)), von_mises=float(np.concatenate(stress).max()))
 
 
 @functools.lru_cache(maxsize=None)
