@@ -37,7 +37,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from study_tools import (check_options, closing_volume, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS,  # noqa: E402
-                         option_value, with_grad_div, write_keeping_notes)
+                         option_value, with_grad_div, with_leaflets_at_quadrature, write_keeping_notes)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
@@ -70,8 +70,7 @@ def beat_scene():
     if GRAD_DIV is not None:
         text = with_grad_div(text, GRAD_DIV)
     if LEAFLET_POINTS == "quadrature":
-        text, count = re.subn(r"set Coupling points *= *nodes", "set Coupling points = quadrature", text)
-        assert count == 3, "the scene does not couple its three leaflets at their nodes"
+        text = with_leaflets_at_quadrature(text)
     return text
 
 

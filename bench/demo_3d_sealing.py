@@ -52,7 +52,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, LOADED_LEAFLET_STEPS, with_grad_div, without_excluded_region, write_keeping_notes  # noqa: E402
+from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, LOADED_LEAFLET_STEPS, with_grad_div, with_leaflets_at_quadrature, without_excluded_region, write_keeping_notes  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only", "--window-output"),
                   values={"--grids": numbers(int), "--leaflet-kernel": KERNEL_NAMES,
@@ -205,8 +205,7 @@ def run(n, open_pocket=False, grad_div=None):
     if grad_div is not None:
         text = with_grad_div(text, grad_div)
     if LEAFLET_POINTS == "quadrature":
-        text, count = re.subn(r"set Coupling points *= *nodes", "set Coupling points = quadrature", text)
-        assert count == 3, "the scene does not couple its three leaflets at their nodes"
+        text = with_leaflets_at_quadrature(text)
     name = study.tag(n, dt) + ("-open-pocket" if open_pocket else "") + (f"-grad-div-{grad_div:g}" if grad_div is not None else "")
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / name}", text)
     if "--table-only" in sys.argv and not study.ran_before(text, WORK, name):

@@ -113,6 +113,13 @@ def with_grad_div(text, grad_div):
     return text
 
 
+def with_leaflets_at_quadrature(text):
+    """The 3D scene with its three leaflets coupled at Gauss points (Point density) instead of their nodes."""
+    text, count = re.subn(r"set Coupling points *= *nodes", "set Coupling points = quadrature", text)
+    assert count == 3, "the scene does not couple its three leaflets at their nodes"
+    return text
+
+
 def flow_volumes(t, q):
     """Forward and backward volumes of the flow q over the times t (trapezoidal rule)."""
     forward = sum(0.5 * (max(q[i], 0) + max(q[i - 1], 0)) * (t[i] - t[i - 1]) for i in range(1, len(t)))
