@@ -16,16 +16,21 @@ node speeds and the leaflets' step limit against dt. Writes doc/demo-3d-beat.md 
 doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flows as a PNG
 (scripts/plot-hemodynamics).
 
-    bench/demo_3d_beat.py [--reuse] [--end 0.42] [--dt 1e-4] [--grad-div 100] [--leaflet-points quadrature]
+    bench/demo_3d_beat.py [--reuse] [--grid 12] [--end 0.42] [--dt 1e-4] [--grad-div 100]
+                          [--leaflet-kernel IB_3] [--leaflet-points quadrature]
                           (from the repository root, after scripts/run-demo built the model)
 
+--grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
+refined with the grid (bench/demo_3d_accuracy.py --leaflets-with-grid).
 --end T: the run's end (0.42 s if not given; the LV pressure falls below the aortic near 0.30 s).
---dt DT: the step (1e-4 s if not given: under the full load the leaflets' step limit falls below the
-demo's 2e-4 s, bench/demo_3d_sealing.py). --grad-div G: Fluid/Grad-div stabilization (the scene's 10
-if not given). --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3 times the
-cost per step) instead of their nodes (the scene). --reuse: a completed run of the same settings
-is read instead of run again. About 0.7 s per step with the nodes on this machine's 2 cores
-(0.05-0.42 s at 1e-4 s: about 45 minutes).
+--dt DT: the step (if not given, study_tools.LOADED_LEAFLET_STEPS: 1e-4, 6.25e-5 and 4e-5 s at
+n = 8, 12 and 16, below the loaded leaflets' step limit). --grad-div G: Fluid/Grad-div
+stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' delta kernel instead
+of the scene's IB_6. --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3
+times the cost per step) instead of their nodes (the scene). --reuse: a run of the same settings
+that finished (or that the stability guard stopped) is read instead of run again.
+Per step with the nodes, alone on this machine's 2 cores (doc/performance.md): 0.59 s at n = 8,
+1.50 s at n = 12, 2.83 s at n = 16 (0.05-0.42 s at n = 8: about 36 minutes).
 """
 import csv
 import re
