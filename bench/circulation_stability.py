@@ -24,12 +24,11 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable, MMHG  # noqa: E402 (bench/ is on the path: the script's folder)
 if __name__ == "__main__":
     check_options(__doc__)
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_circulation_stability"
-MMHG = 1333.2239
 MU, LENGTH, HEIGHT = 5.0, 6.5, 1.0
 R_TUBE = 12 * MU * LENGTH / HEIGHT**3 / MMHG
 INERTANCE = 1.2 * LENGTH / HEIGHT / MMHG

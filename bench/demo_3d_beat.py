@@ -41,7 +41,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import (check_options, closing_volume, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS,  # noqa: E402
+from study_tools import (check_options, closing_volume, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS, MMHG,  # noqa: E402
                          option_value, with_grad_div, with_leaflets_at_quadrature, write_keeping_notes)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
@@ -58,7 +58,6 @@ GRAD_DIV = option_value("--grad-div", float)
 LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
 WINDOW = 0.01  # s: the fields' output interval, and the leak's windows
 LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
-MMHG = 1333.22  # dyn/cm^2
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 SUFFIX = ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
           + (f"_to{END:g}" if END != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
@@ -139,7 +138,8 @@ def analyse(rows, folder, density):
     backflow_volume = lambda a, b: -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1])
                                         for i in range(1, len(t)) if a + 1e-9 < t[i] <= b + 1e-9)
     outputs = np.arange(t[0], t[-1] + 1e-9, WINDOW)  # the fields' times
-    at = lambda name, time: float(np.interp(time, t, column(rows, name)))
+    series = {name: column(rows, name) for name in ("wall_elastic_energy", "max_velocity")}
+    at = lambda name, time: float(np.interp(time, t, series[name]))
     result["opening"] = opening_windows(folder, outputs, t, lv - aortic, backflow_volume, density, at)
     result["rest_top"] = leaflet_shape(folder, outputs[0])["top"]
     if result["ejection_end"] is None:

@@ -17,6 +17,9 @@ def executable(name):
     return Path(os.environ.get(BINARY_VARIABLES[name], ROOT / "build" / "app" / name))
 
 
+MMHG = 1333.2239  # dyn/cm^2 in one mmHg
+
+
 # The 3D demo's step at n x n x 2n cells once the leaflets carry a load. Under the full diastolic
 # load the Driessen leaflets stiffen, and their thin-wall step limit falls below the accuracy study's
 # steps (at n = 8, 1.7e-4 s against dt = 2e-4 s after 5 ms). Half the study's steps, shrinking as

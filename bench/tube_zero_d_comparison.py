@@ -27,12 +27,11 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import check_options, executable, option_value  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable, MMHG, option_value  # noqa: E402 (bench/ is on the path: the script's folder)
 if __name__ == "__main__":
     check_options(__doc__, values={"--3d-refinements": int})
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_tube"
-MMHG = 1333.2239
 MU, LENGTH = 5.0, 6.5
 RS, RC, RP, C, P0 = 0.05, 0.033, 0.79, 1.75, 80.0
 

@@ -32,8 +32,6 @@ def flow(t):
     return -L
 
 
-
-
 forward_exact, backward_exact = 2 * A * T / math.pi, 2 * B * TAU / math.pi + L * (E - T - TAU)
 closure_exact = T + TAU * (1 - math.asin(0.2) / math.pi)
 closing_exact = B * TAU / math.pi * (1 + math.sqrt(1 - 0.2 ** 2))

@@ -32,8 +32,6 @@ def plate(n, thickness=0.1):
     return np.array(points), np.array(cells)
 
 
-
-
 for n in (4, 8):
     reference, tets = plate(n)
     triangles = boundary_triangles(reference, tets)
