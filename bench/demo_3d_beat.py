@@ -17,7 +17,8 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
 (scripts/plot-hemodynamics).
 
     bench/demo_3d_beat.py [--reuse] [--grid 12] [--end 0.42] [--dt 1e-4] [--grad-div 100]
-                          [--leaflet-kernel IB_3] [--leaflet-points quadrature]
+                          [--leaflet-kernel IB_3] [--leaflet-points quadrature] [--leaflet-opening 0.15]
+                          [--extend-from 0.08]
                           (from the repository root, after scripts/run-demo built the model)
 
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
@@ -27,7 +28,12 @@ refined with the grid (bench/demo_3d_accuracy.py --leaflets-with-grid).
 n = 8, 12 and 16, below the loaded leaflets' step limit). --grad-div G: Fluid/Grad-div
 stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' delta kernel instead
 of the scene's IB_6. --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3
-times the cost per step) instead of their nodes (the scene). --reuse: a run of the same settings
+times the cost per step) instead of their nodes (the scene). --leaflet-opening A: the leaflets meshed
+partly open (the model's Leaflets/Free edge opening, A in (0, 0.8]) instead of closed with
+their free edges touching. --extend-from T: the run resumes from the end of the same run to
+--end T (this bench's folder for that end, which must have completed: a run writes a checkpoint
+at its end) and goes on to --end; its time series holds the whole run, and the wall time is both
+parts'. --reuse: a run of the same settings
 that finished (or that the stability guard stopped) is read instead of run again.
 Per step with the nodes, alone on this machine's 2 cores (doc/performance.md): 0.59 s at n = 8,
 1.50 s at n = 12, 2.83 s at n = 16 (0.05-0.42 s at n = 8: about 36 minutes).
@@ -41,12 +47,14 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import (check_options, closing_volume, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS, MMHG,  # noqa: E402
-                         option_value, with_grad_div, with_leaflets_at_quadrature, write_keeping_notes)
+from study_tools import (check_options, closing_volume, earlier_part, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS, MMHG,  # noqa: E402
+                         option_value, record_total_wall_time, with_grad_div, with_leaflets_at_quadrature,
+                         write_keeping_notes)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
-                          "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES})
+                          "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
+                          "--leaflet-opening": float, "--extend-from": float})
 import demo_3d_accuracy as study  # noqa: E402
 from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
 
@@ -56,20 +64,34 @@ DT = option_value("--dt", float, LOADED_LEAFLET_STEPS[GRID])
 KERNEL = option_value("--leaflet-kernel", KERNEL_NAMES)  # the scene's: IB_6
 GRAD_DIV = option_value("--grad-div", float)
 LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
+OPENING = option_value("--leaflet-opening", float, 0.0)
+if not 0 <= OPENING <= 0.8:
+    sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
+             "Leaflets/Free edge opening; 0 or none: meshed closed)")
 WINDOW = 0.01  # s: the fields' output interval, and the leak's windows
 LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
-SUFFIX = ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
-          + (f"_to{END:g}" if END != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
-          + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
-          + ("_quadrature" if LEAFLET_POINTS == "quadrature" else ""))
+
+
+def suffix(end):
+    """The options' tag of the output folder and report for a run to `end`."""
+    return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
+            + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
+            + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
+            + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "") + (f"_open{OPENING:g}" if OPENING else ""))
+
+
+SUFFIX = suffix(END)
 WORK = study.ROOT / "output" / ("bench_demo_3d_beat" + SUFFIX)
 DOC = "demo-3d-beat" + SUFFIX.replace("_", "-")
+EXTEND_FROM = option_value("--extend-from", float)
+if EXTEND_FROM is not None and not 0.05 < EXTEND_FROM < END:
+    sys.exit(f"bench/demo_3d_beat.py --extend-from {EXTEND_FROM:g}: expected a time between the start 0.05 and --end {END:g}")
 
 
 def beat_scene():
     """The demo's scene with this bench's end, step, output interval, grad-div and leaflet points."""
-    text = study.scene(GRID, DT, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL)
+    text = study.scene(GRID, DT, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL, opening=OPENING)
     text = text.replace("set Field output interval = 0", f"set Field output interval = {round(WINDOW / DT)}")
     if GRAD_DIV is not None:
         text = with_grad_div(text, GRAD_DIV)
@@ -141,7 +163,8 @@ def analyse(rows, folder, density):
     series = {name: column(rows, name) for name in ("wall_elastic_energy", "max_velocity")}
     at = lambda name, time: float(np.interp(time, t, series[name]))
     result["opening"] = opening_windows(folder, outputs, t, lv - aortic, backflow_volume, density, at)
-    result["rest_top"] = leaflet_shape(folder, outputs[0])["top"]
+    rest = leaflet_shape(folder, outputs[0])
+    result.update(rest_top=rest["top"], rest_free_radius=rest["free_radius"])
     if result["ejection_end"] is None:
         return result
     # The closure follows the end of the ejection: from there the flow decelerates, reverses and
@@ -171,10 +194,13 @@ def report(summary, r):
     options = [a for a in sys.argv[1:] if a != "--reuse"]  # --reuse reads the same run's figures again
     lines = ["# The 3D valve through systole and its closure", "",
              f"`bench/demo_3d_beat.py{' ' + ' '.join(options) if options else ''}`: `prm/aortic_root_demo.prm` on its "
-             f"{GRID} x {GRID} x {2 * GRID} Q2 cells from 0.05 s (the valve meshed closed and at rest) to {END:g} s, dt {DT:g} s, "
+             f"{GRID} x {GRID} x {2 * GRID} Q2 cells from 0.05 s (the valve at rest, "
+             + (f"meshed partly open, Leaflets/Free edge opening {OPENING:g}" if OPENING else "meshed closed") + f") to {END:g} s, dt {DT:g} s, "
              f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}, "
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
-             f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step).", ""]
+             f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step)"
+             + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there (its checkpoint), the wall time "
+                "both parts'." if EXTEND_FROM is not None else "."), ""]
     if summary["status"] != "completed":
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
                   + summary.get("error", "").split("\n")[0].strip() + " The figures below are those up to there.", ""]
@@ -212,8 +238,8 @@ def report(summary, r):
         lines += ["", f"The opening, {WINDOW * 1000:.0f} ms windows from the first forward flow while the inlet's pressure is above the outlet's: the mean flow and pressure drop "
                   "from inlet to outlet, the effective orifice area they give, Q / sqrt(2 dp / rho) (Bernoulli's steady jet, "
                   "the clinical measure; the flow's acceleration makes it read low early on), and at the window's end the "
-                  "disc about the axis that no leaflet covers (the leaflets' smallest distance from the axis; 0 as meshed, "
-                  "closed; no area where the flow is backward), the leaflets' highest point (z; at rest "
+                  "disc about the axis that no leaflet covers (the leaflets' smallest distance from the axis; at rest "
+                  f"{r['rest_free_radius']:.2f} cm; no area where the flow is backward), the leaflets' highest point (z; at rest "
                   f"{r['rest_top']:.2f} cm), the 99th percentile of their fibre stretch, their largest von Mises stress, the wall's elastic energy and the fluid's largest speed.", "",
                   "| window (s) | flow (ml/s) | pressure drop (mmHg) | effective orifice area (cm^2) | free radius (cm) | free disc (cm^2) "
                   "| highest point (cm) | fibre stretch, 99th percentile | largest von Mises (kPa) | wall energy (erg) | largest speed (cm/s) |",
@@ -234,7 +260,15 @@ def report(summary, r):
 def main():
     text = beat_scene()
     name = study.tag(GRID, DT)
-    summary, _, rows = study.run_scene(text, WORK, name)
+    restart, earlier_wall = None, 0
+    if EXTEND_FROM is not None:
+        earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM))
+        restart, earlier_wall = earlier_part("bench/demo_3d_beat.py", EXTEND_FROM, earlier_work, WORK, name,
+                                             rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)))
+    summary, _, rows = study.run_scene(text, WORK, name, restart)
+    if EXTEND_FROM is not None:
+        summary = dict(summary, part_wall_time=summary.get("wall_time", 0), part_steps=summary.get("steps", 0),
+                       wall_time=record_total_wall_time(WORK / name, summary, earlier_wall))
     series = WORK / name / "timeseries.csv"
     if summary["status"] != "completed":
         # A run the stability guard stopped still tells what happened up to there.

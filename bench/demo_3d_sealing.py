@@ -43,16 +43,14 @@ the inlet's backflow, the leaflets' own share of it, and the leak (backflow less
 n = 16 takes about 40 minutes on this machine's 2 cores for the 20 ms.
 """
 import glob
-import json
 import re
-import shutil
 import sys
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, flow_volumes, KERNEL_NAMES, numbers, option_value, LOADED_LEAFLET_STEPS, with_grad_div, with_leaflets_at_quadrature, without_excluded_region, write_keeping_notes  # noqa: E402
+from study_tools import check_options, earlier_part, flow_volumes, KERNEL_NAMES, numbers, option_value, LOADED_LEAFLET_STEPS, with_grad_div, with_leaflets_at_quadrature, record_total_wall_time, without_excluded_region, write_keeping_notes  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse", "--open-pocket", "--table-only", "--window-output"),
                   values={"--grids": numbers(int), "--leaflet-kernel": KERNEL_NAMES,
@@ -103,30 +101,6 @@ if EXTEND_FROM is not None:
     if not START < EXTEND_FROM < END:
         sys.exit(f"bench/demo_3d_sealing.py --extend-from {EXTEND_FROM:g}: expected a time between the start {START:g} and --end {END:g}")
     EARLIER_WORK = study.ROOT / "output" / ("bench_demo_3d_sealing" + SUFFIX.replace(f"_to{END:g}", f"_to{EXTEND_FROM:g}" if EXTEND_FROM != 0.62 else ""))
-
-
-def earlier_summary(name):
-    """The summary of the run to EXTEND_FROM; exits with a message if it is missing or did not complete."""
-    summary_file = EARLIER_WORK / name / "summary.json"
-    summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
-    if summary["status"] != "completed" or not summary.get("latest_checkpoint"):
-        sys.exit(f"bench/demo_3d_sealing.py --extend-from {EXTEND_FROM:g}: {EARLIER_WORK / name} holds no completed run "
-                 f"(status: {summary['status']}); run the bench with --end {EXTEND_FROM:g} first")
-    return summary
-
-
-def total_wall_time(folder, summary):
-    """A run's wall time with that of the runs it extends (an extended run writes the sum to
-    total_wall_time.txt in its folder, so that an extension of an extension counts every part)."""
-    total = folder / "total_wall_time.txt"
-    return float(total.read_text()) if total.exists() else summary["wall_time"]
-
-
-def copy_earlier_run(name, summary):
-    """Copies the run to EXTEND_FROM into WORK/name and returns its last checkpoint there."""
-    shutil.rmtree(WORK / name, ignore_errors=True)
-    shutil.copytree(EARLIER_WORK / name, WORK / name)
-    return WORK / name / "checkpoints" / Path(summary["latest_checkpoint"]).name
 
 
 SPLIT_PLANE = 1.0  # cm: across the leaflets (annulus at 0, commissures at about 1.6)
@@ -212,14 +186,11 @@ def run(n, open_pocket=False, grad_div=None):
         return None
     restart, earlier_wall = None, 0
     if EXTEND_FROM is not None:
-        earlier = earlier_summary(name)
-        earlier_wall = total_wall_time(EARLIER_WORK / name, earlier)
-        if not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)):
-            restart = copy_earlier_run(name, earlier)
+        restart, earlier_wall = earlier_part("bench/demo_3d_sealing.py", EXTEND_FROM, EARLIER_WORK, WORK, name,
+                                             rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)))
     summary, _, rows = study.run_scene(text, WORK, name, restart)
-    wall = summary.get("wall_time", 0) + earlier_wall
-    if EXTEND_FROM is not None and "wall_time" in summary:
-        (WORK / name / "total_wall_time.txt").write_text(f"{wall}\n")
+    wall = (record_total_wall_time(WORK / name, summary, earlier_wall) if EXTEND_FROM is not None
+            else summary.get("wall_time", 0))
     row = dict(n=n, dt=dt, spacing=5.5 / n / 2, status=summary["status"], wall=wall,
                pocket="blood" if open_pocket else "excluded",
                grad_div=entry(text, "Grad-div stabilization"))

@@ -192,8 +192,12 @@ namespace valsalva::image
           << "- tetrahedra: volume quality 6 sqrt(2) V / l_rms^3 (1 regular) minimum "
           << r.leaflet_quality.min_volume_quality << " (worst leaflet, at " << r.leaflet_quality.worst_cell_centre
           << "), median " << r.leaflet_quality.median_volume_quality << "; " << r.leaflet_quality.slivers
-          << " slivers below " << TetrahedralQuality::sliver_threshold << "\n"
-          << "- closed valve: projected open area " << 100 * r.closure.open_area_fraction << " % of the orifice ("
+          << " slivers below " << TetrahedralQuality::sliver_threshold << "\n";
+      if (p.leaflets.free_edge_opening > 0)
+        out << "- valve as meshed (free edge opening " << p.leaflets.free_edge_opening << ")";
+      else
+        out << "- closed valve";
+      out << ": projected open area " << 100 * r.closure.open_area_fraction << " % of the orifice ("
           << r.closure.orifice_area << " cm^2)\n"
           << "- vertices inside the segmented lumen: " << 100 * r.closure.inside_fraction << " %, the others at most "
           << r.closure.outside_depth << " cm outside (" << place(r.closure.deepest_outside)

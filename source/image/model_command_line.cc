@@ -34,7 +34,8 @@ namespace valsalva::image
         out << std::setprecision(3) << "Annulus " << r.root.annulus_diameter << " cm, sinuses " << r.root.sinus_diameter << " cm, STJ "
             << r.root.stj_diameter << " cm; wall " << r.wall_cells << " hexahedra (min scaled Jacobian "
             << r.wall_quality.min_scaled_jacobian << "); leaflets 3 x " << r.leaflet_cells
-            << " tetrahedra, closed open area " << 100 * r.closure.open_area_fraction << " %\n"
+            << " tetrahedra, " << (parameters.leaflets.free_edge_opening > 0 ? "open area as meshed (partly open) " : "closed open area ")
+            << 100 * r.closure.open_area_fraction << " %\n"
             << "Summary: " << parameters.output_folder << "/summary.md" << std::endl;
         return 0;
       }

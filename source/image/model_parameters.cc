@@ -87,6 +87,11 @@ namespace valsalva::image
                       "0: cells equally spaced across each leaflet; up to 1: narrower toward the commissures "
                       "(sigma -> (1 - g) sigma + g sin(pi sigma / 2)), where uniform cells are long and flat and "
                       "split into sliver tetrahedra.");
+    prm.declare_entry("Free edge opening", "0", Patterns::Double(0, 0.8),
+                      "0: the leaflets are meshed closed, their free edges running to the axis and touching their "
+                      "neighbours'. a in (0, 0.8]: each free edge moved the fraction a of the way to the arc along "
+                      "the wall between its commissures, so the stress-free leaflets stand partly open (free edges "
+                      "that touch are glued by the coupling's kernels at coarse grids).");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
@@ -199,6 +204,7 @@ namespace valsalva::image
     leaflets.cells_through = cells[2];
     leaflets.radius_modes       = prm.get_integer("Radius modes");
     leaflets.commissure_grading = prm.get_double("Commissure grading");
+    leaflets.free_edge_opening  = prm.get_double("Free edge opening");
     AssertThrow(2 * leaflets.radius_modes < sections.rays.n_rays,
                 ExcInvalidEntry("Leaflets/Radius modes", prm.get("Radius modes"),
                                 "a number below half Wall/Cells around (" + std::to_string(sections.rays.n_rays) +

@@ -99,6 +99,7 @@ namespace valsalva::image
     g.cells_up            = settings.cells_up;
     g.cells_through       = settings.cells_through;
     g.commissure_grading  = settings.commissure_grading;
+    g.free_edge_opening   = settings.free_edge_opening;
     const SmoothRootRadius rho(root, settings.radius_modes);
     AssertThrow(settings.centre_angles.empty() || settings.centre_angles.size() == 3,
                 ExcMessage("make_root_leaflets(): give three centre angles or none"));

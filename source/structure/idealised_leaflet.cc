@@ -54,7 +54,10 @@ namespace valsalva::structure
     const Point<3> attachment(R * std::cos(theta), R * std::sin(theta), (1 - commissure_gap) * H * s * s);
     const double   rho = std::abs(s) * (1 - commissure_gap) * R;
     const double   phi = (s < 0 ? -1 : 1) * half_angle_degrees * numbers::PI / 180.0;
-    const Point<3> free_edge(rho * std::cos(phi), rho * std::sin(phi), H);
+    const double   a = free_edge_opening, r_open = (1 - commissure_gap) * R;
+    // Both the closed V and the open arc end at the same two points (s = -1, 1).
+    const Point<3> free_edge((1 - a) * rho * std::cos(phi) + a * r_open * std::cos(theta),
+                             (1 - a) * rho * std::sin(phi) + a * r_open * std::sin(theta), H);
     Point<3>       p = attachment + t * (free_edge - attachment);
     p[2] -= belly_depth * std::sin(numbers::PI * t) * (1 - s * s);
     return p;
@@ -96,6 +99,9 @@ namespace valsalva::structure
             else
               face->set_boundary_id(5);
           }
+    AssertThrow(g.free_edge_opening >= 0 && g.free_edge_opening < 1,
+                ExcMessage("make_leaflet_plate(): the free edge's opening must lie in [0, 1) (0 closed, toward 1 "
+                           "against the wall), not " + std::to_string(g.free_edge_opening)));
     const double grading = g.commissure_grading, thickness = g.thickness;
     GridTools::transform(
       [&](const Point<3> &q) {

@@ -42,6 +42,8 @@ namespace valsalva::image
     unsigned int radius_modes = 4;
     /// As structure::IdealisedLeafletGeometry::commissure_grading.
     double commissure_grading = 0.75;
+    /// As structure::IdealisedLeafletGeometry::free_edge_opening: 0 meshed closed.
+    double free_edge_opening = 0;
     /// Angles (radians, in the root sections' frame) of the three leaflets' centres; empty:
     /// the sinus lobes' directions.
     std::vector<double> centre_angles;

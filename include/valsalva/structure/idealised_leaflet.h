@@ -8,7 +8,11 @@
  *    s in [-1, 1], rising to the commissures at (1 - gap) H;
  *  - free edge (at z = H): from near the commissure at theta = -half_angle in to the axis and
  *    back out to +half_angle, ending a commissure gap (gap R) short of the wall; the gap, radial
- *    and vertical, keeps the cells at the commissure ends from degenerating;
+ *    and vertical, keeps the cells at the commissure ends from degenerating. With an opening
+ *    a > 0 each free-edge point is instead the blend (1 - a) closed + a open of that point and
+ *    of the arc r = (1 - gap) R, theta = s half_angle between the same two ends: the free edge's
+ *    middle then lies a (1 - gap) R out from the axis on the leaflet's centre line, and the
+ *    leaflets are meshed partly open (stress-free with their free edges apart);
  *  - the mid-surface blends the two with a belly that sags toward the ventricle (-z);
  *  - the plate is extruded along the mid-surface normal, the aortic face on the +z side.
  *
@@ -31,6 +35,9 @@ namespace valsalva::structure
     double       thickness          = 0.05;
     double       half_angle_degrees = 57;   ///< half the leaflet's sector (the commissures)
     double       commissure_gap     = 0.1;  ///< free-edge ends gap R inside the wall and gap H above the commissures
+    /// a in [0, 1): 0 the free edge runs to the axis (closed, neighbouring free edges touching);
+    /// a > 0 moves it the fraction a of the way to the arc along the wall (partly open).
+    double       free_edge_opening  = 0;
     unsigned int cells_across = 12, cells_up = 8, cells_through = 2;
     /// g in [0, 1]: the cells across sit at s = (1 - g) sigma + g sin(pi sigma / 2) for equally
     /// spaced sigma, so g > 0 narrows them toward the commissures, where the attachment rises
