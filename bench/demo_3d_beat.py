@@ -18,7 +18,7 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
 
     bench/demo_3d_beat.py [--reuse] [--grid 12] [--end 0.42] [--dt 1e-4] [--grad-div 100]
                           [--leaflet-kernel IB_3] [--leaflet-points quadrature] [--leaflet-opening 0.15]
-                          [--extend-from 0.08]
+                          [--extend-from 0.08] [--leaflet-matrix 100]
                           (from the repository root, after scripts/run-demo built the model)
 
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
@@ -30,7 +30,8 @@ stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' d
 of the scene's IB_6. --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3
 times the cost per step) instead of their nodes (the scene). --leaflet-opening A: the leaflets meshed
 partly open (the model's Leaflets/Free edge opening, A in (0, 0.8]) instead of closed with
-their free edges touching. --extend-from T: the run resumes from the end of the same run to
+their free edges touching. --leaflet-matrix C1: the leaflets' matrix modulus c1 (kPa; the paper's
+sets all have 10) with the fresh set's fibres (Parameter set = custom). --extend-from T: the run resumes from the end of the same run to
 --end T (this bench's folder for that end, which must have completed: a run writes a checkpoint
 at its end) and goes on to --end; its time series holds the whole run, and the wall time is both
 parts'. --reuse: a run of the same settings
@@ -54,7 +55,7 @@ if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
                           "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
-                          "--leaflet-opening": float, "--extend-from": float})
+                          "--leaflet-opening": float, "--extend-from": float, "--leaflet-matrix": float})
 import demo_3d_accuracy as study  # noqa: E402
 from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
 
@@ -65,6 +66,7 @@ KERNEL = option_value("--leaflet-kernel", KERNEL_NAMES)  # the scene's: IB_6
 GRAD_DIV = option_value("--grad-div", float)
 LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
 OPENING = option_value("--leaflet-opening", float, 0.0)
+MATRIX = option_value("--leaflet-matrix", float)  # kPa; the paper's sets: 10
 if not 0 <= OPENING <= 0.8:
     sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
              "Leaflets/Free edge opening; 0 or none: meshed closed)")
@@ -78,7 +80,8 @@ def suffix(end):
     return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
-            + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "") + (f"_open{OPENING:g}" if OPENING else ""))
+            + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "") + (f"_open{OPENING:g}" if OPENING else "")
+            + (f"_c1_{MATRIX:g}" if MATRIX is not None else ""))
 
 
 SUFFIX = suffix(END)
@@ -97,6 +100,10 @@ def beat_scene():
         text = with_grad_div(text, GRAD_DIV)
     if LEAFLET_POINTS == "quadrature":
         text = with_leaflets_at_quadrature(text)
+    if MATRIX is not None:
+        # The custom set's other entries default to the fresh set's fibres (k1 0.7 kPa, k2 9.9, 10.7 degrees).
+        text, count = re.subn(r"\n( *)set Parameter set( *)= fresh", rf"\n\1set Parameter set\2= custom\n\1set c1 = {MATRIX:g}", text)
+        assert count == 3, "the demo's three leaflets are expected to use the fresh set"
     return text
 
 
@@ -196,7 +203,8 @@ def report(summary, r):
              f"`bench/demo_3d_beat.py{' ' + ' '.join(options) if options else ''}`: `prm/aortic_root_demo.prm` on its "
              f"{GRID} x {GRID} x {2 * GRID} Q2 cells from 0.05 s (the valve at rest, "
              + (f"meshed partly open, Leaflets/Free edge opening {OPENING:g}" if OPENING else "meshed closed") + f") to {END:g} s, dt {DT:g} s, "
-             f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}, "
+             f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}"
+             + (f", their matrix c1 = {MATRIX:g} kPa (the fresh set's fibres)" if MATRIX is not None else "") + ", "
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
              f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step)"
              + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there (its checkpoint), the wall time "

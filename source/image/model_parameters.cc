@@ -90,8 +90,8 @@ namespace valsalva::image
     prm.declare_entry("Free edge opening", "0", Patterns::Double(0, 0.8),
                       "0: the leaflets are meshed closed, their free edges running to the axis and touching their "
                       "neighbours'. a in (0, 0.8]: each free edge moved the fraction a of the way to the arc along "
-                      "the wall between its commissures, so the stress-free leaflets stand partly open (free edges "
-                      "that touch are glued by the coupling's kernels at coarse grids).");
+                      "the wall between its commissures, so the stress-free leaflets stand partly open, their free "
+                      "edges apart.");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");

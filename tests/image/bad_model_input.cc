@@ -60,4 +60,6 @@ int main(int argc, char **argv)
                   {"Commissure grading", "1.5"});
   expect_rejected("odd cells across", "subsection Leaflets\n  set Cells = 13, 8, 2\nend\n",
                   {"Leaflets/Cells", "13, 8, 2", "even"});
+  expect_rejected("free edge opening above 0.8", "subsection Leaflets\n  set Free edge opening = 0.9\nend\n",
+                  {"Free edge opening", "0.9"});
 }
