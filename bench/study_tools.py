@@ -1,8 +1,10 @@
 """Helpers shared by the benches: the executables, a scene's short variant, the root scene without
 its excluded region or with another grad-div, flow volumes, the closing volume, a report that keeps its notes, the error-against-time plot,
 and the check of a bench's command line."""
+import json
 import os
 import re
+import shutil
 import sys
 from pathlib import Path
 
@@ -158,8 +160,6 @@ def earlier_part(bench, extend_from, earlier_work, work, name, rerun):
     checkpoint to resume from, in a copy of that run at work/name (None unless rerun: a --reuse of
     the extended run reads it as it is), and the wall time of the parts before (the run's, or the
     total of the runs it extends itself)."""
-    import json
-    import shutil
     summary_file = earlier_work / name / "summary.json"
     summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
     if summary["status"] != "completed" or not summary.get("latest_checkpoint"):
