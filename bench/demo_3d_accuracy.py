@@ -81,9 +81,9 @@ MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CO
 
 
 def scene(n, dt, start=None, end=END, work=WORK, leaflets_with_grid=LEAFLETS_WITH_GRID, kernel=LEAFLET_KERNEL,
-          opening=0):
+          opening=0, grading=None):
     """The demo's scene on n x n x 2n cells with step dt, from start (the demo's if None) to end,
-    its output in work/<tag>; leaflets_with_grid takes the leaflets of leaflet_model(n, opening)."""
+    its output in work/<tag>; leaflets_with_grid takes the leaflets of leaflet_model(n, opening, grading)."""
     text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
     text = text.replace("set Generator arguments = 8, 8, 16 :", f"set Generator arguments = {n}, {n}, {2 * n} :")
     if start is not None:
@@ -92,7 +92,7 @@ def scene(n, dt, start=None, end=END, work=WORK, leaflets_with_grid=LEAFLETS_WIT
     text = re.sub(r"set Time step *=.*", f"set Time step  = {dt}", text)
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {work / tag(n, dt)}", text)
     if leaflets_with_grid:
-        model = leaflet_model(n, opening)
+        model = leaflet_model(n, opening, grading)
         text = re.sub(r"set Model( *)= prm/model/aortic_root_ct.prm", rf"set Model\1= {model}", text)
         text = text.replace("output/model/aortic_root_ct/", f"{model.with_suffix('')}/")
     if kernel:
@@ -105,10 +105,11 @@ def leaflet_cells(n):
     return f"{12 * n // 8}, {8 * n // 8}, 2"
 
 
-def leaflet_model(n, opening=0):
-    """The shipped model with leaflets of n/8 times the demo's cells across and up, and with
-    opening > 0 meshed partly open (Leaflets/Free edge opening)."""
-    name = f"model-n{n}" + (f"-open{opening:g}" if opening else "")
+def leaflet_model(n, opening=0, grading=None):
+    """The shipped model with leaflets of n/8 times the demo's cells across and up, with
+    opening > 0 meshed partly open (Leaflets/Free edge opening) and with a grading its
+    Leaflets/Commissure grading instead of the shipped one."""
+    name = f"model-n{n}" + (f"-open{opening:g}" if opening else "") + (f"-grading{grading:g}" if grading is not None else "")
     text = (ROOT / "prm" / "model" / "aortic_root_ct.prm").read_text()
     text = re.sub(r"set Cells( *)=.*", rf"set Cells\1= {leaflet_cells(n)}", text)
     text = re.sub(r"set Folder( *)=.*", rf"set Folder\1= {MODEL_WORK / name}", text)
@@ -116,6 +117,8 @@ def leaflet_model(n, opening=0):
     if opening:
         text, count = re.subn(r"(\n( *)set Commissure grading *=.*)", rf"\1\n\2set Free edge opening = {opening:g}", text)
         assert count == 1, "the shipped model is expected to set Leaflets/Commissure grading once"
+    if grading is not None:
+        text = re.sub(r"set Commissure grading( *)=.*", rf"set Commissure grading\1= {grading:g}", text)
     MODEL_WORK.mkdir(parents=True, exist_ok=True)
     model = MODEL_WORK / f"{name}.prm"
     model.write_text(text)

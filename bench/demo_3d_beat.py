@@ -18,7 +18,7 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
 
     bench/demo_3d_beat.py [--reuse] [--grid 12] [--end 0.42] [--dt 1e-4] [--grad-div 100]
                           [--leaflet-kernel IB_3] [--leaflet-points quadrature] [--leaflet-opening 0.15]
-                          [--extend-from 0.08] [--leaflet-matrix 100]
+                          [--extend-from 0.08] [--leaflet-matrix 100] [--commissure-grading 0.9]
                           (from the repository root, after scripts/run-demo built the model)
 
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
@@ -31,7 +31,9 @@ of the scene's IB_6. --leaflet-points quadrature: the leaflets coupled at Gauss 
 times the cost per step) instead of their nodes (the scene). --leaflet-opening A: the leaflets meshed
 partly open (the model's Leaflets/Free edge opening, A in (0, 0.8]) instead of closed with
 their free edges touching. --leaflet-matrix C1: the leaflets' matrix modulus c1 (kPa; the paper's
-sets all have 10) with the fresh set's fibres (Parameter set = custom). --extend-from T: the run resumes from the end of the same run to
+sets all have 10) with the fresh set's fibres (Parameter set = custom). --commissure-grading G: the
+model's Leaflets/Commissure grading (0.75 shipped; 0.9 keeps n = 12 leaflets meshed half open
+uninverted). --extend-from T: the run resumes from the end of the same run to
 --end T (this bench's folder for that end, which must have completed: a run writes a checkpoint
 at its end) and goes on to --end; its time series holds the whole run, and the wall time is both
 parts'. --reuse: a run of the same settings
@@ -55,7 +57,8 @@ if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
                           "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
-                          "--leaflet-opening": float, "--extend-from": float, "--leaflet-matrix": float})
+                          "--leaflet-opening": float, "--extend-from": float, "--leaflet-matrix": float,
+                          "--commissure-grading": float})
 import demo_3d_accuracy as study  # noqa: E402
 from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
 
@@ -67,6 +70,7 @@ GRAD_DIV = option_value("--grad-div", float)
 LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
 OPENING = option_value("--leaflet-opening", float, 0.0)
 MATRIX = option_value("--leaflet-matrix", float)  # kPa; the paper's sets: 10
+GRADING = option_value("--commissure-grading", float)  # the shipped model's: 0.75
 if not 0 <= OPENING <= 0.8:
     sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
              "Leaflets/Free edge opening; 0 or none: meshed closed)")
@@ -81,7 +85,7 @@ def suffix(end):
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
             + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "") + (f"_open{OPENING:g}" if OPENING else "")
-            + (f"_c1_{MATRIX:g}" if MATRIX is not None else ""))
+            + (f"_c1_{MATRIX:g}" if MATRIX is not None else "") + (f"_grading{GRADING:g}" if GRADING is not None else ""))
 
 
 SUFFIX = suffix(END)
@@ -94,7 +98,8 @@ if EXTEND_FROM is not None and not 0.05 < EXTEND_FROM < END:
 
 def beat_scene():
     """The demo's scene with this bench's end, step, output interval, grad-div and leaflet points."""
-    text = study.scene(GRID, DT, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL, opening=OPENING)
+    text = study.scene(GRID, DT, end=END, work=WORK, leaflets_with_grid=True, kernel=KERNEL, opening=OPENING,
+                       grading=GRADING)
     text = text.replace("set Field output interval = 0", f"set Field output interval = {round(WINDOW / DT)}")
     if GRAD_DIV is not None:
         text = with_grad_div(text, GRAD_DIV)
