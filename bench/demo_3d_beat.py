@@ -280,8 +280,7 @@ def main():
                                              rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)))
     summary, _, rows = study.run_scene(text, WORK, name, restart)
     if EXTEND_FROM is not None:
-        summary = dict(summary, part_wall_time=summary.get("wall_time", 0), part_steps=summary.get("steps", 0),
-                       wall_time=record_total_wall_time(WORK / name, summary, earlier_wall))
+        summary = dict(summary, wall_time=record_total_wall_time(WORK / name, summary, earlier_wall))
     series = WORK / name / "timeseries.csv"
     if summary["status"] != "completed":
         # A run the stability guard stopped still tells what happened up to there.
