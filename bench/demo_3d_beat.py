@@ -19,6 +19,7 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
     bench/demo_3d_beat.py [--reuse] [--grid 12] [--end 0.42] [--dt 1e-4] [--grad-div 100]
                           [--leaflet-kernel IB_3] [--leaflet-points quadrature] [--leaflet-opening 0.15]
                           [--extend-from 0.08] [--leaflet-matrix 100] [--commissure-grading 0.9]
+                          [--wall-tether-damping 1] [--wall-damping-from 0.11]
                           (from the repository root, after scripts/run-demo built the model)
 
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
@@ -33,7 +34,11 @@ partly open (the model's Leaflets/Free edge opening, A in (0, 0.8]) instead of c
 their free edges touching. --leaflet-matrix C1: the leaflets' matrix modulus c1 (kPa; the paper's
 sets all have 10) with the fresh set's fibres (Parameter set = custom). --commissure-grading G: the
 model's Leaflets/Commissure grading (0.75 shipped; 0.9 keeps n = 12 leaflets meshed half open
-uninverted). --extend-from T: the run resumes from the end of the same run to
+uninverted). --wall-tether-damping ETA: the wall's Tether/Damping (kPa s/cm^2 per volume; the scene has none):
+a drag -eta U on the tethered wall, for the wall's nodes that ring at the tether's frequency,
+sqrt(kappa / rho), and grow after 0.1 s in every undamped run (doc/results.md).
+--wall-damping-from T: the damping starts at T, resumed from the undamped run to T (needs
+--extend-from, T at or before it). --extend-from T: the run resumes from the end of the same run to
 --end T (this bench's folder for that end, which must have completed: a run writes a checkpoint
 at its end) and goes on to --end; its time series holds the whole run, and the wall time is both
 parts'. --reuse: a run of the same settings
@@ -58,7 +63,7 @@ if __name__ == "__main__":
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
                           "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
                           "--leaflet-opening": float, "--extend-from": float, "--leaflet-matrix": float,
-                          "--commissure-grading": float})
+                          "--commissure-grading": float, "--wall-tether-damping": float, "--wall-damping-from": float})
 import demo_3d_accuracy as study  # noqa: E402
 from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
 
@@ -71,6 +76,8 @@ LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "node
 OPENING = option_value("--leaflet-opening", float, 0.0)
 MATRIX = option_value("--leaflet-matrix", float)  # kPa; the paper's sets: 10
 GRADING = option_value("--commissure-grading", float)  # the shipped model's: 0.75
+WALL_DAMPING = option_value("--wall-tether-damping", float)  # kPa s/cm^2; the scene's: none
+WALL_DAMPING_FROM = option_value("--wall-damping-from", float)  # s; the run's start if not given
 if not 0 <= OPENING <= 0.8:
     sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
              "Leaflets/Free edge opening; 0 or none: meshed closed)")
@@ -79,13 +86,17 @@ LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 
 
-def suffix(end):
-    """The options' tag of the output folder and report for a run to `end`."""
+def suffix(end, damped=True):
+    """The options' tag of the output folder and report for a run to `end` (without the wall's
+    damping unless damped)."""
+    damping = (f"_wall_damping{WALL_DAMPING:g}" + (f"_from{WALL_DAMPING_FROM:g}" if WALL_DAMPING_FROM is not None else "")
+               if damped and WALL_DAMPING is not None else "")
     return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
             + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "") + (f"_open{OPENING:g}" if OPENING else "")
-            + (f"_c1_{MATRIX:g}" if MATRIX is not None else "") + (f"_grading{GRADING:g}" if GRADING is not None else ""))
+            + (f"_c1_{MATRIX:g}" if MATRIX is not None else "") + (f"_grading{GRADING:g}" if GRADING is not None else "")
+            + damping)
 
 
 SUFFIX = suffix(END)
@@ -94,6 +105,9 @@ DOC = "demo-3d-beat" + SUFFIX.replace("_", "-")
 EXTEND_FROM = option_value("--extend-from", float)
 if EXTEND_FROM is not None and not 0.05 < EXTEND_FROM < END:
     sys.exit(f"bench/demo_3d_beat.py --extend-from {EXTEND_FROM:g}: expected a time between the start 0.05 and --end {END:g}")
+if WALL_DAMPING_FROM is not None and (WALL_DAMPING is None or EXTEND_FROM is None or WALL_DAMPING_FROM > EXTEND_FROM):
+    sys.exit(f"bench/demo_3d_beat.py --wall-damping-from {WALL_DAMPING_FROM:g}: give it with --wall-tether-damping and "
+             "--extend-from, at or before the time extended from (the damped run resumes from the undamped one there)")
 
 
 def beat_scene():
@@ -109,6 +123,10 @@ def beat_scene():
         # The custom set's other entries default to the fresh set's fibres (k1 0.7 kPa, k2 9.9, 10.7 degrees).
         text, count = re.subn(r"\n( *)set Parameter set( *)= fresh", rf"\n\1set Parameter set\2= custom\n\1set c1 = {MATRIX:g}", text)
         assert count == 3, "the demo's three leaflets are expected to use the fresh set"
+    if WALL_DAMPING is not None:
+        text, count = re.subn(r"(subsection Part wall\n(?:.*\n)*?( *)subsection Tether\n *set Stiffness *= *\S+\n)",
+                              rf"\1\2  set Damping   = {WALL_DAMPING:g}\n", text)
+        assert count == 1, "the demo's wall is expected to have a tether"
     return text
 
 
@@ -182,6 +200,8 @@ def analyse(rows, folder, density):
     # The closure follows the end of the ejection: from there the flow decelerates, reverses and
     # stops (a dip of a choked valve's flow under a forward gradient is no closure).
     k = int(np.searchsorted(t, result["ejection_end"]))
+    while k > 0 and q[k] <= 0:  # the flow can reverse a step or two before the pressures cross
+        k -= 1
     closing = closing_volume(list(t[k:]), list(q[k:]), list(dt[k:]))
     if closing is None:
         return result
@@ -209,10 +229,13 @@ def report(summary, r):
              f"{GRID} x {GRID} x {2 * GRID} Q2 cells from 0.05 s (the valve at rest, "
              + (f"meshed partly open, Leaflets/Free edge opening {OPENING:g}" if OPENING else "meshed closed") + f") to {END:g} s, dt {DT:g} s, "
              f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}"
-             + (f", their matrix c1 = {MATRIX:g} kPa (the fresh set's fibres)" if MATRIX is not None else "") + ", "
+             + (f", their matrix c1 = {MATRIX:g} kPa (the fresh set's fibres)" if MATRIX is not None else "")
+             + (f", the wall's tether damped with eta = {WALL_DAMPING:g} kPa s/cm^2"
+                + (f" from {WALL_DAMPING_FROM:g} s" if WALL_DAMPING_FROM is not None else "") if WALL_DAMPING is not None else "") + ", "
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
              f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step)"
-             + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there (its checkpoint), the wall time "
+             + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there"
+                + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "") + " (its checkpoint), the wall time "
                 "both parts'." if EXTEND_FROM is not None else "."), ""]
     if summary["status"] != "completed":
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
@@ -275,7 +298,7 @@ def main():
     name = study.tag(GRID, DT)
     restart, earlier_wall = None, 0
     if EXTEND_FROM is not None:
-        earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM))
+        earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM, damped=EXTEND_FROM != WALL_DAMPING_FROM))
         restart, earlier_wall = earlier_part("bench/demo_3d_beat.py", EXTEND_FROM, earlier_work, WORK, name,
                                              rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)))
     summary, _, rows = study.run_scene(text, WORK, name, restart)

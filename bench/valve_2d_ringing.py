@@ -31,7 +31,7 @@ RUNS = [  # tag, what, valve_2d_scene arguments
     ("viscosity-2", "leaflet viscosity 2 P, dt 2.5e-5 s", dict(leaflet_viscosity=2)),
     ("viscosity-5", "leaflet viscosity 5 P, dt 2.5e-5 s", dict(leaflet_viscosity=5)),
     ("viscosity-10", "leaflet viscosity 10 P, dt 2.5e-5 s", dict(leaflet_viscosity=10)),
-    ("viscosity-5-stop-1", "leaflet viscosity 5 P, stop damping 1 (not 3) kPa s/cm, dt 2.5e-5 s",
+    ("viscosity-5-stop-1", "leaflet viscosity 5 P, stop damping 1 (not 3) kPa s/cm^2, dt 2.5e-5 s",
      dict(leaflet_viscosity=5, stop_damping=1)),
     ("viscosity-10-overlap", "leaflet viscosity 10 P, tips overlapping by 0.1 cm when closed, dt 2.5e-5 s (prm/valve_2d.prm)",
      dict(leaflet_viscosity=10, tip_y=0.0)),  # prm/valve_2d.prm
@@ -63,7 +63,7 @@ def main():
     windows = ", ".join(f"{w:g}" for w in WINDOWS)
     lines = ["# The 2D valve: ringing of the closed leaflets, time step and leaflet viscosity", "",
              f"`bench/valve_2d_ringing.py`: `prm/valve_2d.prm`'s scene (cells of 0.2 cm, IB_4, Q2 leaflets 0.2 cm thick, "
-             f"c = 100 kPa, stop damping 3 kPa s/cm unless given), t = 0 to {END} s, one core per run. Backflow: the mean "
+             f"c = 100 kPa, stop damping 3 kPa s/cm^2 unless given), t = 0 to {END} s, one core per run. Backflow: the mean "
              "of -Q through the closed valve (ml/s, 2D values times D_eff). Ringing: the range (max - min) of the upper "
              f"leaflet's elastic energy (erg per cm of depth) and of its fastest point's speed (cm/s) within 2 ms windows "
              f"starting at t = {windows} s (early diastole). Wall times are rough: runs shared the two cores.", "",

@@ -20,7 +20,7 @@ namespace valsalva::structure
     prm.declare_entry("Stiffness", "0", Patterns::Double(),
                       "kappa of the tether force kappa (X - chi) per reference volume, kPa/cm^2 "
                       "(0: no tether).");
-    prm.declare_entry("Damping", "0", Patterns::Double(), "eta of the tether term -eta U, kPa s/cm.");
+    prm.declare_entry("Damping", "0", Patterns::Double(), "eta of the tether term -eta U per reference volume, kPa s/cm^2.");
     prm.declare_entry("Boundary ids", "", Patterns::Anything(),
                       "Empty: the tether acts in the whole part (the vessel wall). Otherwise only in the "
                       "elements with a face on these boundary ids: an anchor, e.g. a leaflet's attachment "
@@ -34,7 +34,7 @@ namespace valsalva::structure
                       "circumferential tension that carries a closed 3D leaflet's load: the leaflets are "
                       "meshed closed and cannot be pushed back through their closed position.");
     prm.declare_entry("Damping", "0", Patterns::Double(),
-                      "eta_s of the stop's damping -eta_s (U.n) n while in contact, kPa s/cm: it takes "
+                      "eta_s of the stop's damping -eta_s (U.n) n while in contact, kPa s/cm^2: it takes "
                       "out the ringing of a leaflet that the diastolic load slams onto its stop.");
     prm.declare_entry("Offset", "0", Patterns::Anything(),
                       "delta(X), cm: how far a point may move against n before the stop engages (force "
