@@ -118,7 +118,8 @@ def leaflet_model(n, opening=0, grading=None):
         text, count = re.subn(r"(\n( *)set Commissure grading *=.*)", rf"\1\n\2set Free edge opening = {opening:g}", text)
         assert count == 1, "the shipped model is expected to set Leaflets/Commissure grading once"
     if grading is not None:
-        text = re.sub(r"set Commissure grading( *)=.*", rf"set Commissure grading\1= {grading:g}", text)
+        text, count = re.subn(r"set Commissure grading( *)=.*", rf"set Commissure grading\1= {grading:g}", text)
+        assert count == 1, "the shipped model is expected to set Leaflets/Commissure grading once"
     MODEL_WORK.mkdir(parents=True, exist_ok=True)
     model = MODEL_WORK / f"{name}.prm"
     model.write_text(text)
