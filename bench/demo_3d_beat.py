@@ -20,6 +20,7 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
                           [--leaflet-kernel IB_3] [--leaflet-points quadrature] [--leaflet-opening 0.15]
                           [--extend-from 0.08] [--leaflet-matrix 100] [--commissure-grading 0.9]
                           [--wall-tether-damping 1] [--wall-damping-from 0.11]
+                          [--position-update BDF2] [--position-update-from 0.11]
                           (from the repository root, after scripts/run-demo built the model)
 
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
@@ -38,7 +39,9 @@ uninverted). --wall-tether-damping ETA: the wall's Tether/Damping (kPa s/cm^2 pe
 a drag -eta U on the tethered wall, for the wall's nodes that ring at the tether's frequency,
 sqrt(kappa / rho), and grow after 0.1 s in every undamped run (doc/results.md).
 --wall-damping-from T: the damping starts at T, resumed from the undamped run to T (needs
---extend-from, T at or before it). --extend-from T: the run resumes from the end of the same run to
+--extend-from, T at or before it). --position-update BDF2: the parts move by the fluid's BDF2
+(Coupling/Position update) instead of the scene's midpoint rule, which grows the wall's ringing
+(doc/coupling.md); --position-update-from T: from T, as --wall-damping-from. --extend-from T: the run resumes from the end of the same run to
 --end T (this bench's folder for that end, which must have completed: a run writes a checkpoint
 at its end) and goes on to --end; its time series holds the whole run, and the wall time is both
 parts'. --reuse: a run of the same settings
@@ -63,7 +66,8 @@ if __name__ == "__main__":
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
                           "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
                           "--leaflet-opening": float, "--extend-from": float, "--leaflet-matrix": float,
-                          "--commissure-grading": float, "--wall-tether-damping": float, "--wall-damping-from": float})
+                          "--commissure-grading": float, "--wall-tether-damping": float, "--wall-damping-from": float,
+                          "--position-update": ("BDF2",), "--position-update-from": float})
 import demo_3d_accuracy as study  # noqa: E402
 from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
 
@@ -78,6 +82,8 @@ MATRIX = option_value("--leaflet-matrix", float)  # kPa; the paper's sets: 10
 GRADING = option_value("--commissure-grading", float)  # the shipped model's: 0.75
 WALL_DAMPING = option_value("--wall-tether-damping", float)  # kPa s/cm^2; the scene's: none
 WALL_DAMPING_FROM = option_value("--wall-damping-from", float)  # s; the run's start if not given
+POSITION_UPDATE = option_value("--position-update", ("BDF2",))  # the scene's: midpoint
+POSITION_UPDATE_FROM = option_value("--position-update-from", float)  # s; the run's start if not given
 if not 0 <= OPENING <= 0.8:
     sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
              "Leaflets/Free edge opening; 0 or none: meshed closed)")
@@ -86,11 +92,13 @@ LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 
 
-def suffix(end, damped=True):
+def suffix(end, damped=True, bdf2=True):
     """The options' tag of the output folder and report for a run to `end` (without the wall's
-    damping unless damped)."""
+    damping unless damped, without the BDF2 positions unless bdf2)."""
     damping = (f"_wall_damping{WALL_DAMPING:g}" + (f"_from{WALL_DAMPING_FROM:g}" if WALL_DAMPING_FROM is not None else "")
                if damped and WALL_DAMPING is not None else "")
+    damping += (f"_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
+                if bdf2 and POSITION_UPDATE else "")
     return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
@@ -108,6 +116,9 @@ if EXTEND_FROM is not None and not 0.05 < EXTEND_FROM < END:
 if WALL_DAMPING_FROM is not None and (WALL_DAMPING is None or EXTEND_FROM is None or WALL_DAMPING_FROM > EXTEND_FROM):
     sys.exit(f"bench/demo_3d_beat.py --wall-damping-from {WALL_DAMPING_FROM:g}: give it with --wall-tether-damping and "
              "--extend-from, at or before the time extended from (the damped run resumes from the undamped one there)")
+if POSITION_UPDATE_FROM is not None and (POSITION_UPDATE is None or EXTEND_FROM is None or POSITION_UPDATE_FROM > EXTEND_FROM):
+    sys.exit(f"bench/demo_3d_beat.py --position-update-from {POSITION_UPDATE_FROM:g}: give it with --position-update and "
+             "--extend-from, at or before the time extended from (the run resumes from the midpoint one there)")
 
 
 def beat_scene():
@@ -127,6 +138,9 @@ def beat_scene():
         text, count = re.subn(r"(subsection Part wall\n(?:.*\n)*?( *)subsection Tether\n *set Stiffness *= *\S+\n)",
                               rf"\1\2  set Damping   = {WALL_DAMPING:g}\n", text)
         assert count == 1, "the demo's wall is expected to have a tether"
+    if POSITION_UPDATE:
+        text, count = re.subn(r"\nsubsection Coupling\n", f"\nsubsection Coupling\n  set Position update = {POSITION_UPDATE}\n", text)
+        assert count == 1, "the demo is expected to have one Coupling section"
     return text
 
 
@@ -231,11 +245,14 @@ def report(summary, r):
              f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}"
              + (f", their matrix c1 = {MATRIX:g} kPa (the fresh set's fibres)" if MATRIX is not None else "")
              + (f", the wall's tether damped with eta = {WALL_DAMPING:g} kPa s/cm^2"
-                + (f" from {WALL_DAMPING_FROM:g} s" if WALL_DAMPING_FROM is not None else "") if WALL_DAMPING is not None else "") + ", "
+                + (f" from {WALL_DAMPING_FROM:g} s" if WALL_DAMPING_FROM is not None else "") if WALL_DAMPING is not None else "")
+             + (", the parts moved by BDF2 positions (Coupling/Position update)"
+                + (f" from {POSITION_UPDATE_FROM:g} s" if POSITION_UPDATE_FROM is not None else "") if POSITION_UPDATE else "") + ", "
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
              f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step)"
              + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there"
-                + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "") + " (its checkpoint), the wall time "
+                + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "")
+                + (" with the midpoint positions" if EXTEND_FROM == POSITION_UPDATE_FROM else "") + " (its checkpoint), the wall time "
                 "both parts'." if EXTEND_FROM is not None else "."), ""]
     if summary["status"] != "completed":
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
@@ -298,7 +315,8 @@ def main():
     name = study.tag(GRID, DT)
     restart, earlier_wall = None, 0
     if EXTEND_FROM is not None:
-        earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM, damped=EXTEND_FROM != WALL_DAMPING_FROM))
+        earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM, damped=EXTEND_FROM != WALL_DAMPING_FROM,
+                                                                     bdf2=EXTEND_FROM != POSITION_UPDATE_FROM))
         restart, earlier_wall = earlier_part("bench/demo_3d_beat.py", EXTEND_FROM, earlier_work, WORK, name,
                                              rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)))
     summary, _, rows = study.run_scene(text, WORK, name, restart)

@@ -48,6 +48,13 @@ namespace valsalva
                       "On more than one rank: weight the fluid mesh's partition by the coupling's work (the "
                       "Lagrangian points each cell's kernel meets) as well as by cell count. false: by cell "
                       "count only, as deal.II does, which can put all of the coupling on one rank.");
+    prm.declare_entry("Position update", "midpoint", Patterns::Selection("midpoint|BDF2"),
+                      "How the parts move with the fluid in a time step: midpoint (forces at chi^n + dt/2 U^n, "
+                      "positions by the mean of the old and new fluid velocity, as IBAMR's IBFE), or BDF2 "
+                      "(forces at chi^n + dt U^n, positions by the fluid's own BDF2 from the new velocity). "
+                      "With the fluid's BDF2 the midpoint rule grows an undamped oscillation by (omega dt)^2 / 4 "
+                      "per step (a tethered wall rings at its tether's frequency sqrt(kappa / rho)); BDF2 damps "
+                      "it. Both are second order (doc/coupling.md).");
     for (const auto &name : part_names)
       {
         prm.enter_subsection("Part " + name);
@@ -70,6 +77,7 @@ namespace valsalva
     band_width    = prm.get_double("Band width");
     band_interval = prm.get_integer("Band interval");
     partition_by_coupling = prm.get_bool("Partition by coupling work");
+    position_update = prm.get("Position update") == "BDF2" ? PositionUpdate::bdf2 : PositionUpdate::midpoint;
     for (const auto &name : part_names)
       {
         const std::string path = "Coupling/Part " + name;
@@ -100,7 +108,9 @@ namespace valsalva
     std::unique_ptr<coupling::ImmersedCoupling<dim>>       coupling;
     std::unique_ptr<io::PvdRecord>                         record;
     Vector d_start, U_start;   ///< owned: d^n and U^n
-    Vector d_half, F_half;     ///< with ghosts
+    Vector d_previous;         ///< owned: d^{n-1}, for BDF2 positions (valid if have_previous)
+    bool   have_previous = false;
+    Vector d_half, F_half;     ///< with ghosts: where the forces act (chi^{n+1/2}, or chi^{n+1,*} for BDF2)
     Vector spread;             ///< this part's spread force (fluid velocity layout)
 
     // Diagnostics of the last step.
@@ -362,7 +372,7 @@ namespace valsalva
         p->d_start = part.make_vector();
         p->d_start = part.displacement();
         Vector d_half = p->d_start;
-        d_half.add(0.5 * dt, p->U_start);
+        d_half.add(bdf2_positions() ? dt : 0.5 * dt, p->U_start);
         p->d_half = p->ghosted(d_half);
         {
           TimerOutput::Scope t(timer_, "coupling: forces");
@@ -399,11 +409,16 @@ namespace valsalva
   void ImmersedStructures<dim>::after_fluid_step(const BlockVector &old_solution, const double dt,
                                                  const unsigned int step)
   {
+    // The fluid velocity the parts move with: (u^n + u^{n+1}) / 2, or u^{n+1} for BDF2 positions.
     BlockVector midpoint_owned(fluid_.owned_partitioning(), fluid_.communicator());
-    midpoint_owned = old_solution;
     BlockVector new_owned(fluid_.owned_partitioning(), fluid_.communicator());
     new_owned = fluid_.solution();
-    midpoint_owned.sadd(0.5, 0.5, new_owned);
+    midpoint_owned = new_owned;
+    if (!bdf2_positions())
+      {
+        midpoint_owned = old_solution;
+        midpoint_owned.sadd(0.5, 0.5, new_owned);
+      }
     BlockVector midpoint(fluid_.owned_partitioning(), fluid_.relevant_partitioning(), fluid_.communicator());
     midpoint = midpoint_owned;
 
@@ -461,7 +476,23 @@ namespace valsalva
             AssertThrow(false, ExcSceneError(message.str()));
           }
         Vector d_new = p->d_start;
-        d_new.add(dt, U_half);
+        if (bdf2_positions() && p->have_previous)
+          {
+            // (3/2 chi^{n+1} - 2 chi^n + 1/2 chi^{n-1}) / dt = U^{n+1}. The fluid has its u^{n-1} whenever
+            // the part has chi^{n-1}: both start at the run's first step (a restart from a midpoint
+            // checkpoint, which has no chi^{n-1}, takes one first-order step).
+            d_new.sadd(4.0 / 3.0, -1.0 / 3.0, p->d_previous);
+            d_new.add(2.0 / 3.0 * dt, U_half);
+          }
+        else
+          d_new.add(dt, U_half);
+        if (bdf2_positions())
+          {
+            if (!p->have_previous)
+              p->d_previous = part.make_vector();
+            p->d_previous    = p->d_start;
+            p->have_previous = true;
+          }
         part.set_displacement(d_new);
         part.set_velocity(U_half);
         p->max_rule = p->coupling->points().rule_range().second;
@@ -660,6 +691,8 @@ namespace valsalva
         const std::string key = "part " + p->part->name();
         archive.set(key + "/displacement", values_by_cell(*p->part, p->part->displacement()));
         archive.set(key + "/velocity", values_by_cell(*p->part, p->part->velocity()));
+        if (p->have_previous)
+          archive.set(key + "/previous displacement", values_by_cell(*p->part, p->d_previous));
         p->record->save(archive, key + "/pvd");
         // The step limit is re-estimated every step_limit_interval steps; a restart continues
         // with the last estimate, so that its time series matches an uninterrupted run's.
@@ -681,6 +714,9 @@ namespace valsalva
                                   ">: the scene's parts differ from the interrupted run's."));
         p->part->set_displacement(vector_from_cells(*p->part, archive.get(key + "/displacement"), key + "/displacement"));
         p->part->set_velocity(vector_from_cells(*p->part, archive.get(key + "/velocity"), key + "/velocity"));
+        p->have_previous = archive.has(key + "/previous displacement");
+        if (p->have_previous)
+          p->d_previous = vector_from_cells(*p->part, archive.get(key + "/previous displacement"), key + "/previous displacement");
         p->record->load(archive, key + "/pvd");
         if (archive.has(key + "/step limit")) // checkpoints written before the column have none
           {
@@ -699,6 +735,8 @@ namespace valsalva
       {
         s.displacements.push_back(p->part->displacement());
         s.velocities.push_back(p->part->velocity());
+        s.previous_displacements.push_back(p->have_previous ? p->d_previous : p->part->make_vector());
+        s.have_previous.push_back(p->have_previous);
       }
     return s;
   }
@@ -714,6 +752,12 @@ namespace valsalva
         U        = snapshot.velocities[i];
         part.set_displacement(d);
         part.set_velocity(U);
+        parts_[i]->have_previous = snapshot.have_previous[i];
+        if (parts_[i]->have_previous)
+          {
+            parts_[i]->d_previous = part.make_vector();
+            parts_[i]->d_previous = snapshot.previous_displacements[i];
+          }
         measure(*parts_[i]);
       }
   }

@@ -9,7 +9,16 @@
  *   after_fluid_step:   U^{n+1/2} = interpolate((u^n + u^{n+1}) / 2) at chi^{n+1/2};
  *                       chi^{n+1} = chi^n + dt U^{n+1/2}.
  *
- * This is the midpoint rule (forward Euler positions are known to be unstable for IB). A
+ * This is the midpoint rule (forward Euler positions are known to be unstable for IB). With the
+ * fluid's BDF2 it grows an undamped oscillation (a tethered wall) by (omega dt)^2 / 4 per step
+ * (doc/coupling.md, "Position update"). Coupling/Position update = BDF2 instead moves the parts
+ * as the fluid steps:
+ *
+ *   before_fluid_step:  F^{n+1,*} = forces at chi^{n+1,*} = chi^n + dt U^n;  spread it;
+ *   after_fluid_step:   U^{n+1} = interpolate(u^{n+1}) at chi^{n+1,*};
+ *                       chi^{n+1} = (4 chi^n - chi^{n-1} + 2 dt U^{n+1}) / 3
+ *
+ * (chi^{n+1} = chi^n + dt U^{n+1} at the first step), second order and damping such a mode. A
  * stability guard stops the run with a message when a part moves more than a set fraction of an
  * Eulerian spacing in one step or an element inverts. Each step yields diagnostics per part:
  * elastic energy, volume, enclosed volume, largest displacement and step, and the defects of
@@ -51,6 +60,12 @@ namespace valsalva
     double       band_width        = 2;   ///< Eulerian spacings beyond the kernel's reach
     unsigned int band_interval     = 10;  ///< steps between re-refinements of the band
     bool         partition_by_coupling = true; ///< weight the fluid partition by the coupling's work
+    /// How the parts' positions step: the midpoint rule, or BDF2 as the fluid (see above).
+    enum class PositionUpdate
+    {
+      midpoint,
+      bdf2
+    } position_update = PositionUpdate::midpoint;
     std::map<std::string, coupling::CouplingParameters>        parts;
     std::map<std::string, std::set<dealii::types::boundary_id>> enclosing_ids;
 
@@ -104,12 +119,15 @@ namespace valsalva
     struct Snapshot
     {
       std::vector<dealii::TrilinosWrappers::MPI::Vector> displacements, velocities;
+      std::vector<dealii::TrilinosWrappers::MPI::Vector> previous_displacements; ///< BDF2's chi^{n-1}
+      std::vector<bool>                                  have_previous;
     };
     Snapshot snapshot() const;
     void     restore(const Snapshot &snapshot);
 
   private:
     struct CoupledPart;
+    bool bdf2_positions() const { return parameters_.position_update == CouplingSceneParameters::PositionUpdate::bdf2; }
     void measure(CoupledPart &p) const;
     /// The thin-wall step limit (coupling/step_limit.h) of a part thinner than its kernel at the
     /// displacement @p d (with ghosts), on the fluid mesh refined @p levels_to_come more times;
