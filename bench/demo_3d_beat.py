@@ -97,7 +97,7 @@ def suffix(end, damped=True, bdf2=True):
     damping unless damped, without the BDF2 positions unless bdf2)."""
     damping = (f"_wall_damping{WALL_DAMPING:g}" + (f"_from{WALL_DAMPING_FROM:g}" if WALL_DAMPING_FROM is not None else "")
                if damped and WALL_DAMPING is not None else "")
-    damping += (f"_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
+    damping += ("_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
                 if bdf2 and POSITION_UPDATE else "")
     return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
