@@ -196,7 +196,8 @@ def analyse(rows, folder, density):
                   displacement=largest(rows, "leaflet-", "max_displacement"),
                   leaflet_speed=largest(rows, "leaflet-", "max_velocity"),
                   leaflet_energy=largest(rows, "leaflet-", "elastic_energy"),
-                  wall_energy=largest(rows, "wall", "elastic_energy"), wall_displacement=largest(rows, "wall", "max_displacement"))
+                  wall_energy=largest(rows, "wall", "elastic_energy"), wall_displacement=largest(rows, "wall", "max_displacement"),
+                  wall_speed=largest(rows, "wall", "max_velocity"), wall_speed_end=column(rows, "wall_max_velocity")[-1])
     limits = np.min([column(rows, k) for k in rows[0] if k.startswith("leaflet-") and k.endswith("_step_limit")], axis=0)
     result.update(step_limit=limits.min(), below_dt=float(np.mean(limits < dt)))
     result["ejection_end"] = first_time(t, aortic > lv, after=result["t_peak_flow"])
@@ -285,6 +286,8 @@ def report(summary, r):
     row("aortic pressure at the end (mmHg)", f"{r['end_aortic']:.1f}")
     row("largest leaflet displacement (cm) / node speed (cm/s)", f"{r['displacement']:.3f} / {r['leaflet_speed']:.0f}")
     row("largest wall displacement (cm)", f"{r['wall_displacement']:.3f}")
+    row("the wall's fastest node: over the run / at the end (cm/s; it rings at the tether's frequency if it grows, doc/coupling.md)",
+        f"{r['wall_speed']:.0f} / {r['wall_speed_end']:.0f}")
     row("largest elastic energy, a leaflet / the wall (erg)", f"{r['leaflet_energy']:.0f} / {r['wall_energy']:.0f}")
     row("the leaflets' step limit: lowest (s), steps with dt above it", f"{r['step_limit']:.2g}, {100 * r['below_dt']:.0f} %")
     if r.get("opening"):

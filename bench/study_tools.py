@@ -43,11 +43,12 @@ VALUE_KINDS = {int: "an integer", float: "a number", str: "a value"}
 KERNEL_NAMES = ("variational", "IB_3", "IB_4", "IB_6")
 
 
-def check_options(doc, flags=(), values=None):
+def check_options(doc, flags=(), values=None, positional=False):
     """Checks the bench's command line before it starts any run: with -h or --help prints doc (the
     bench's docstring, its usage) and exits; exits with a message that names the argument when it is
     not one of flags (options alone) or values (option -> int, float, str, numbers(kind), or a tuple
     of the valid words), or when an option of values lacks its value or the value does not parse.
+    With positional, arguments that are not options (no leading --) are the bench's to read.
     The benches read sys.argv by hand: without this a mistyped option would be ignored and hours of
     runs started with the defaults."""
     values = values or {}
@@ -60,7 +61,7 @@ def check_options(doc, flags=(), values=None):
     index = 0
     while index < len(arguments):
         argument = arguments[index]
-        if argument in flags:
+        if argument in flags or (positional and not argument.startswith("--")):
             index += 1
             continue
         if argument not in values:
