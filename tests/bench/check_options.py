@@ -34,10 +34,19 @@ CASES = [  # arguments, expected exit status, text the output must hold
     (["--grids", "8,x"], 1, "--grids 8,x: expected a comma-separated list of integers"),
     (["--points", "cells"], 1, "--points cells: expected one of nodes, quadrature"),
 ]
+# With positional=True (bench/compare_beats.py's folders), words without -- are the bench's own;
+# options are still checked.
+POSITIONAL_CASES = [
+    (["folder-a", "--end", "0.7", "folder-b"], 0, "passed [16] 0.7 nodes"),
+    (["folder-a", "--bogus"], 1, "unknown argument '--bogus'"),
+]
+CASES += [(a, s, t, True) for a, s, t in POSITIONAL_CASES]
+CASES = [case if len(case) == 4 else (*case, False) for case in CASES]
 
 failures = 0
-for arguments, status, text in CASES:
-    child = subprocess.run([sys.executable, "-c", CHILD] + arguments, capture_output=True, text=True)
+for arguments, status, text, positional in CASES:
+    code = CHILD.replace('"quadrature")})', '"quadrature")}, positional=True)') if positional else CHILD
+    child = subprocess.run([sys.executable, "-c", code] + arguments, capture_output=True, text=True)
     output = child.stdout + child.stderr
     ok = child.returncode == status and text in output and ("passed" in output) == text.startswith("passed")
     print(f"{'ok' if ok else 'FAILED'}: {' '.join(arguments) or '(none)'} -> status {child.returncode}")
