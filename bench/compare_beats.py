@@ -63,7 +63,8 @@ def main():
         figures = [window_figures(s, a, b) for s in runs]
         for i, f in enumerate(figures):
             cost[i].append(f[3])
-        print(f"| {a:.2f}-{b:.2f} | " + " | ".join(f"{f[0]:.1f}" for f in figures) + " | "
+        digits = 2 if window >= 0.01 - 1e-12 else 3
+        print(f"| {a:.{digits}f}-{b:.{digits}f} | " + " | ".join(f"{f[0]:.1f}" for f in figures) + " | "
               + " | ".join(f"{f[1]:.0f}" for f in figures) + " | " + " | ".join(f"{f[2]:.3f}" for f in figures) + " |")
     print("\nSeconds per step over these windows: "
           + ", ".join(f"{chr(65 + i)} {np.mean(c):.2f}" for i, c in enumerate(cost)) + ".")
