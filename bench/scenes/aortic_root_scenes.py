@@ -13,6 +13,25 @@ from scene_blocks import blood, circulation, circulation_boundaries, no_slip
 # within 0.3 % of the run without it (max |u|, leaflet speed, elastic energy, inflow) and take
 # the same time. What it does to the 3D leaflets' ringing after closure is not measured.
 GRAD_DIV = 10
+# The tissue round the root (why: the comment in the block).
+EXCLUDED_REGION = '''  subsection Excluded region
+    # The tissue round the root is not blood: the box's fluid beyond the wall's outer surface
+    # (boundary id 4 of wall.msh) is held at rest, up to the wall's cuts. Without it the pocket
+    # between wall and box, open to the outlet above the wall, carries the aortic pressure down
+    # to the outside of the outflow tract, and in diastole the closed valve's load drives blood
+    # through the porous (regularised) wall below the leaflets instead of through the valve
+    # (doc/results.md, "Where the closed 3D valve leaked").
+    # Depth tolerance: fluid cells mostly beyond the surface are held whole if that takes in
+    # nothing deeper than the wall's thickness (0.15 cm): the lumen keeps its shape. With the
+    # region, Linear solver/Pressure Laplacian = automatic takes the algebraic B D^-1 B^T, which
+    # sees the velocities held where the edge cuts cells: at the demo's grid the diastole's
+    # fluid alone needs 14-16 GMRES iterations per step after the first two (25-44 with the
+    # assembled Laplacian), 12-14 without the region (doc/fluid.md, doc/pressure-laplacian.md).
+    set Part                 = wall
+    set Surface boundary ids = 4
+    set Depth tolerance      = 0.15
+  end
+'''
 LEAFLET_VISCOSITY = 10
 
 def leaflet(k, kernel="IB_6"):
@@ -90,7 +109,7 @@ end
 
 subsection Fluid
   # Grad-div {GRAD_DIV:g} as in prm/valve_2d.prm, where it cut the closed valve's leak 3.5-fold.
-''' + blood(GRAD_DIV) + f'''  subsection Mesh
+''' + blood(GRAD_DIV) + EXCLUDED_REGION + f'''  subsection Mesh
     # The paper's 5.5 x 5.5 x 11 cm box in the model's root frame (annulus centre at the
     # origin, z along the root's axis; the wall's inlet cut is the plane z = -1).
     set Generator           = subdivided_hyper_rectangle
@@ -152,8 +171,8 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 # attachment, IB_6. The LV pressure drives the inlet through R_src; a Windkessel loads the outlet.
 # Effective grid 0.86 mm: the 16 x 16 x 32 coarse cells (Q2 node spacing 1.72 mm) refined once
 # around the root (node spacing 0.86 mm). The 0.43 mm variant: Adaptive refinement/Maximum
-# level = 2 and Time step = 1.25e-5, with the wall's Shear modulus c = 50 (below). dt is the
-# paper's 2.5e-5 s (explicit coupling).
+# level = 2 and Time step = 1.25e-5 (6e-6 for the leaflets, below), with the wall's Shear
+# modulus c = 50 (below). dt is the paper's 2.5e-5 s (explicit coupling).
 # The wall's c is 100 kPa, not the 1000 of earlier versions: the explicit coupling's limit for
 # this thin wall, fitted to the 3D demo's runs at three grids and two c (doc/performance.md,
 # "The wall's step limit"), dt_max = 0.55 sqrt(rho h^3 / (c t)), is 1.2e-5 s at c = 1000 and
@@ -161,17 +180,29 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 # variant's h, hence c = 50 there: 1.9e-5 s); runs above 0.7 of it have grown unstable, and
 # valsalva's log and --dry-run print it. Predicted, not run at these grids. The tether
 # (10000 kPa/cm^2) keeps the wall within P / (kappa t) = 0.1 mm of its place at 120 mmHg.
+# The leaflets' limit, the same law with their equivalent stretch modulus: 2.1e-4 s at rest,
+# about 2.3e-5 s under the diastolic load (mean fibre stretch 1.227, c about 800 kPa), so the
+# paper's dt is 1.1 times it and the log will warn in diastole; a fibre-stiffened ring ran
+# stably up to 1.0-1.4 times the estimate (doc/performance.md, "The leaflets' limit"). Measured
+# in the coupled 3D demo's diastole (bench/demo_3d_sealing.py), c reaches 1.0-1.4 MPa, which puts
+# the limit at 1.7-1.9e-5 s here and the paper's dt at 1.3-1.5 times it: if the log warns and the
+# leaflets' max velocity or elastic energy grows in diastole, halve dt (1.25e-5). For the 0.43 mm variant use Time step = 6e-6 (its diastolic
+# estimate is 8e-6 s; 1.25e-5 would be 1.6 times it). If instead the wall's elastic energy grows
+# in a long diastole (seen at n = 12 of the demo grid from 40 ms after the load, at grad-div 10,
+# slowed but not stopped by a smaller dt), Grad-div stabilization = 100 held it there
+# (doc/performance.md, "A growth the law does not explain").
 # Expected cost (doc/performance.md, "The aortic root scenes"): 32000 steps per cycle, estimated
-# from short runs at about 6200 core-hours and 4 days per cycle on 64 ranks, about 1 GB per rank.
+# from short runs at about 1100 core-hours and 17 hours per cycle on 64 ranks (the fluid solve
+# sets it; the 0.43 mm variant at dt 6e-6 s: about 29000 core-hours), about 1 GB per rank.
 '''
 demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on the coarsest grid, from rest at
-# t = 0.05 s to 0.085 s (175 steps of 2e-4 s; about 4.5 min on 2 ranks, doc/performance.md), the
+# t = 0.05 s to 0.085 s (175 steps of 2e-4 s; about 2 min on 2 ranks, doc/performance.md), the
 # whole pipeline (CT -> model -> coupled run -> ParaView files and a hemodynamics plot). The LV
 # pressure passes the aortic pressure at t = 0.057 s; the flow through the valve turns from
-# backward (down to -38 ml/s: at this grid the closed valve leaks) to forward (+215 ml/s at
+# backward (down to -31 ml/s: at this grid the closed valve leaks) to forward (+177 ml/s at
 # 0.085 s), and the leaflets, first pushed towards the ventricle, open: their largest
-# displacement grows from 0.5 mm at 0.062 s to about 5 mm at 0.085 s. The Q2 node spacing of
-# 3.4 mm gives the leaflets' IB_6 kernel a width of 2 cm, as wide as the root, so this is no
+# displacement reaches 6 mm at 0.085 s (doc/results.md, 21 December 2026). The Q2 node spacing
+# of 3.4 mm gives the leaflets' IB_6 kernel a width of 2 cm, as wide as the root, so this is no
 # converged physics: the closed valve does not seal at this grid.
 # Differences from prm/aortic_root.prm besides the grid and dt:
 # - the leaflets are coupled at their P2 nodes (Coupling points = nodes: 2125 points per
