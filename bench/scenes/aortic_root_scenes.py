@@ -13,6 +13,14 @@ from scene_blocks import blood, circulation, circulation_boundaries, no_slip
 # within 0.3 % of the run without it (max |u|, leaflet speed, elastic energy, inflow) and take
 # the same time. What it does to the 3D leaflets' ringing after closure is not measured.
 GRAD_DIV = 10
+POSITION_UPDATE_BDF2 = '''  # The parts move by BDF2 positions (doc/coupling.md, "Position update"). The midpoint rule with
+  # the fluid's BDF2 grows an oscillation by omega^2 dt / 4 per second: for the wall's tether
+  # (omega = sqrt(kappa / rho) = 1e4 rad/s, omega dt = 0.25) that is 625 /s less the fluid's
+  # damping. It rang one wall node in every undamped 3D run of the demo grids (at kappa = 1000).
+  # BDF2 damps it: at n = 12 the wall's fastest node fell from 11 to 4 cm/s over 0.11-0.16 s
+  # where the midpoint rule grew it to 678, with the same flow (doc/results.md, "BDF2 positions").
+  set Position update = BDF2
+'''
 # The tissue round the root (why: the comment in the block).
 EXCLUDED_REGION = '''  subsection Excluded region
     # The tissue round the root is not blood: the box's fluid beyond the wall's outer surface
@@ -79,7 +87,7 @@ def coupling_part(name, kernel, minimum_points, points="quadrature"):
 
 
 def scene(out, description, coarse, level, dt, end, output_interval, progress, header, kappa_wall, kappa_leaflet,
-          wall_c, regions_level, minimum_points=0, start=0, leaflet_points="quadrature"):
+          wall_c, regions_level, minimum_points=0, start=0, leaflet_points="quadrature", position_update=None):
     h = 5.5 / coarse
     inlet = h * (2 if coarse == 16 else 1)  # half side of the inlet square, inside the annulus (r 1.35)
     nz = 2 * coarse
@@ -160,7 +168,7 @@ subsection Structure
 
 subsection Coupling
   set Max displacement per step = 0.5
-''' + coupling_part("wall", "IB_3", minimum_points) + "".join(
+''' + (POSITION_UPDATE_BDF2 if position_update == "BDF2" else "") + coupling_part("wall", "IB_3", minimum_points) + "".join(
         coupling_part(f"leaflet-{k}", "IB_6", minimum_points, leaflet_points) for k in (1, 2, 3)) + '''end
 '''
 
@@ -223,6 +231,6 @@ demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on
 # alternating velocities.
 '''
 open("prm/aortic_root.prm", "w").write(scene("output/aortic_root", "The paper's aortic root, fresh leaflets, 0.86 mm",
-    16, 1, 2.5e-5, 0.8, 400, 20, full_header, 10000, 10000, 100, 1))
+    16, 1, 2.5e-5, 0.8, 400, 20, full_header, 10000, 10000, 100, 1, position_update="BDF2"))
 open("prm/aortic_root_demo.prm", "w").write(scene("output/aortic_root_demo", "Aortic root demo: coarse grid, early systole",
     8, 0, 2e-4, 0.085, 25, 25, demo_header, 1000, 1000, 100, 0, start=0.05, leaflet_points="nodes"))
