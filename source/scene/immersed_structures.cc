@@ -110,7 +110,7 @@ namespace valsalva
     Vector d_start, U_start;   ///< owned: d^n and U^n
     Vector d_previous;         ///< owned: d^{n-1}, for BDF2 positions (valid if have_previous)
     bool   have_previous = false;
-    Vector d_half, F_half;     ///< with ghosts: where the forces act (chi^{n+1/2}, or chi^{n+1,*} for BDF2)
+    Vector d_force, F_force;   ///< with ghosts: where the forces act (chi^{n+1/2}, or chi^{n+1,*} for BDF2), and the forces
     Vector spread;             ///< this part's spread force (fluid velocity layout)
 
     // Diagnostics of the last step.
@@ -371,15 +371,15 @@ namespace valsalva
         }
         p->d_start = part.make_vector();
         p->d_start = part.displacement();
-        Vector d_half = p->d_start;
-        d_half.add(bdf2_positions() ? dt : 0.5 * dt, p->U_start);
-        p->d_half = p->ghosted(d_half);
+        Vector d_force = p->d_start;
+        d_force.add(bdf2_positions() ? dt : 0.5 * dt, p->U_start);
+        p->d_force = p->ghosted(d_force);
         {
           TimerOutput::Scope t(timer_, "coupling: forces");
           Vector f = part.make_vector(), F = part.make_vector();
           try
             {
-              p->energy = p->forces->nodal_forces(p->d_half, p->ghosted(p->U_start), f);
+              p->energy = p->forces->nodal_forces(p->d_force, p->ghosted(p->U_start), f);
             }
           catch (ExceptionBase &e)
             {
@@ -389,16 +389,16 @@ namespace valsalva
                                                " s: " + message.str()));
             }
           p->project(f, F);
-          p->F_half = p->ghosted(F);
+          p->F_force = p->ghosted(F);
         }
         {
           TimerOutput::Scope t(timer_, "coupling: points and search");
-          p->coupling->move_points(p->d_half);
+          p->coupling->move_points(p->d_force);
         }
         {
           TimerOutput::Scope t(timer_, "coupling: spreading");
           p->spread = 0;
-          p->coupling->spread(p->F_half, p->spread);
+          p->coupling->spread(p->F_force, p->spread);
           external += p->spread;
         }
       }
@@ -410,35 +410,36 @@ namespace valsalva
                                                  const unsigned int step)
   {
     // The fluid velocity the parts move with: (u^n + u^{n+1}) / 2, or u^{n+1} for BDF2 positions.
-    BlockVector midpoint_owned(fluid_.owned_partitioning(), fluid_.communicator());
+    BlockVector moving_velocity_owned(fluid_.owned_partitioning(), fluid_.communicator());
     BlockVector new_owned(fluid_.owned_partitioning(), fluid_.communicator());
     new_owned = fluid_.solution();
-    midpoint_owned = new_owned;
+    moving_velocity_owned = new_owned;
     if (!bdf2_positions())
       {
-        midpoint_owned = old_solution;
-        midpoint_owned.sadd(0.5, 0.5, new_owned);
+        moving_velocity_owned = old_solution;
+        moving_velocity_owned.sadd(0.5, 0.5, new_owned);
       }
-    BlockVector midpoint(fluid_.owned_partitioning(), fluid_.relevant_partitioning(), fluid_.communicator());
-    midpoint = midpoint_owned;
+    BlockVector moving_velocity(fluid_.owned_partitioning(), fluid_.relevant_partitioning(), fluid_.communicator());
+    moving_velocity = moving_velocity_owned;
 
     for (auto &p : parts_)
       {
         auto  &part = *p->part;
-        Vector b = part.make_vector(), U_half = part.make_vector();
+        // U^{n+1/2} (midpoint) or U^{n+1} (BDF2): the velocity the part moves with in this step.
+        Vector b = part.make_vector(), U_moving = part.make_vector();
         {
           TimerOutput::Scope t(timer_, "coupling: interpolation");
-          p->coupling->interpolate(midpoint, b);
-          p->project(b, U_half);
+          p->coupling->interpolate(moving_velocity, b);
+          p->project(b, U_moving);
         }
         // Diagnostics of the operators at this step: the spread force integrates to the total
         // Lagrangian force, and <spread(F), u> = <F, interpolate(u)>.
         {
           Vector F_owned = part.make_vector();
-          F_owned        = p->F_half;
+          F_owned        = p->F_force;
           // Scale: int |F| dX, since the total force of a free part is close to zero.
           double scale = 0, defect = 0;
-          const auto F_points = p->coupling->points().evaluate(p->F_half);
+          const auto F_points = p->coupling->points().evaluate(p->F_force);
           for (unsigned int l = 0; l < F_points.size(); ++l)
             scale += p->coupling->points().weights()[l] * F_points[l].norm();
           scale = Utilities::MPI::sum(scale, fluid_.communicator());
@@ -453,14 +454,14 @@ namespace valsalva
               defect += std::abs(p->spread * unit_velocities_[c] - F_owned * e_part);
             }
           p->force_defect = scale > 0 ? defect / scale : 0;
-          Vector u_mid(fluid_.owned_partitioning()[0], fluid_.communicator());
-          u_mid                 = midpoint_owned.block(0);
-          const double eulerian = p->spread * u_mid, lagrangian = F_owned * b;
+          Vector u_moving(fluid_.owned_partitioning()[0], fluid_.communicator());
+          u_moving              = moving_velocity_owned.block(0);
+          const double eulerian = p->spread * u_moving, lagrangian = F_owned * b;
           const double norm     = std::max(std::abs(eulerian), std::abs(lagrangian));
           p->adjoint_defect     = norm > 0 ? std::abs(eulerian - lagrangian) / norm : 0;
         }
 
-        const double motion   = dt * structure::max_nodal_norm(part, p->ghosted(U_half));
+        const double motion   = dt * structure::max_nodal_norm(part, p->ghosted(U_moving));
         p->step_fraction      = motion / p->coupling->spacing();
         if (!std::isfinite(p->step_fraction) || p->step_fraction > parameters_.max_step_fraction)
           {
@@ -482,10 +483,10 @@ namespace valsalva
             // the part has chi^{n-1}: both start at the run's first step (a restart from a midpoint
             // checkpoint, which has no chi^{n-1}, takes one first-order step).
             d_new.sadd(4.0 / 3.0, -1.0 / 3.0, p->d_previous);
-            d_new.add(2.0 / 3.0 * dt, U_half);
+            d_new.add(2.0 / 3.0 * dt, U_moving);
           }
         else
-          d_new.add(dt, U_half);
+          d_new.add(dt, U_moving);
         if (bdf2_positions())
           {
             if (!p->have_previous)
@@ -494,7 +495,7 @@ namespace valsalva
             p->have_previous = true;
           }
         part.set_displacement(d_new);
-        part.set_velocity(U_half);
+        part.set_velocity(U_moving);
         p->max_rule = p->coupling->points().rule_range().second;
         measure(*p);
         if (step % step_limit_interval == 0)
