@@ -736,7 +736,7 @@ namespace valsalva
       {
         s.displacements.push_back(p->part->displacement());
         s.velocities.push_back(p->part->velocity());
-        s.previous_displacements.push_back(p->have_previous ? p->d_previous : p->part->make_vector());
+        s.previous_displacements.push_back(p->have_previous ? p->d_previous : Vector()); // read only if have_previous
         s.have_previous.push_back(p->have_previous);
       }
     return s;
