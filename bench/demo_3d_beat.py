@@ -59,7 +59,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from study_tools import (check_options, closing_volume, earlier_part, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS, MMHG,  # noqa: E402
-                         option_value, record_total_wall_time, with_grad_div, with_leaflets_at_quadrature,
+                         option_value, record_total_wall_time, with_grad_div, with_leaflets_at_quadrature, with_position_update,
                          write_keeping_notes)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
@@ -139,8 +139,7 @@ def beat_scene():
                               rf"\1\2  set Damping   = {WALL_DAMPING:g}\n", text)
         assert count == 1, "the demo's wall is expected to have a tether"
     if POSITION_UPDATE:
-        text, count = re.subn(r"\nsubsection Coupling\n", f"\nsubsection Coupling\n  set Position update = {POSITION_UPDATE}\n", text)
-        assert count == 1, "the demo is expected to have one Coupling section"
+        text = with_position_update(text, POSITION_UPDATE)
     return text
 
 

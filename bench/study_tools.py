@@ -119,6 +119,14 @@ def with_grad_div(text, grad_div):
     return text
 
 
+def with_position_update(text, update):
+    """The scene with Coupling/Position update = update (midpoint or BDF2), at the top of its one
+    Coupling section."""
+    text, count = re.subn(r"\nsubsection Coupling\n", f"\nsubsection Coupling\n  set Position update = {update}\n", text)
+    assert count == 1, "the scene is expected to have one Coupling section"
+    return text
+
+
 def with_leaflets_at_quadrature(text):
     """The 3D scene with its three leaflets coupled at Gauss points (Point density) instead of their nodes."""
     text, count = re.subn(r"set Coupling points *= *nodes", "set Coupling points = quadrature", text)

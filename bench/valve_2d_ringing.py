@@ -23,7 +23,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import check_options, option_value  # noqa: E402
+from study_tools import check_options, option_value, with_position_update  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",), values={"--jobs": int, "--position-update": ("BDF2",)})
 from valve_2d_designs import mean_backflow, run_all, run_scene, status_text  # noqa: E402
@@ -60,8 +60,7 @@ def run(design):
     position_update = arguments.pop("position_update", None)
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), description=f"valve 2D ringing: {tag}", **arguments)
     if position_update:
-        assert text.count("\nsubsection Coupling\n") == 1, "the 2D valve is expected to have one Coupling section"
-        text = text.replace("\nsubsection Coupling\n", f"\nsubsection Coupling\n  set Position update = {position_update}\n")
+        text = with_position_update(text, position_update)
     return (tag, *run_scene(WORK, tag, text))
 
 
