@@ -20,5 +20,13 @@ namespace valsalva::testing
                               "set Initial displacement = " + expression + "\n");
   }
 
+  /// Tethers the whole ring part (Boundary conditions/Tether/Stiffness, kPa/cm^2).
+  inline std::string with_tether(const std::string &scene, const std::string &stiffness)
+  {
+    return replace(scene, "    set Material ids = 0",
+                   "    subsection Boundary conditions\n      subsection Tether\n        set Stiffness = " + stiffness +
+                     "\n      end\n    end\n    set Material ids = 0");
+  }
+
   inline double max_of(const std::vector<double> &v) { return *std::max_element(v.begin(), v.end()); }
 } // namespace valsalva::testing

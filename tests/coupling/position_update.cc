@@ -31,9 +31,7 @@ namespace
     scene = replace(scene, "set Viscosity = 0.2", "set Viscosity = " + viscosity);
     scene = replace(scene, "set Field output interval = 50", "set Field output interval = 0");
     scene = replace(scene, "subsection Coupling\n", "subsection Coupling\n  set Position update = " + position_update + "\n");
-    return replace(scene, "    set Material ids = 0",
-                   "    subsection Boundary conditions\n      subsection Tether\n        set Stiffness = 25\n"
-                   "      end\n    end\n    set Material ids = 0");
+    return with_tether(scene, "25");
   }
 
   struct Oscillation

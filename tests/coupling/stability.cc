@@ -21,9 +21,7 @@ namespace
     std::string scene = ring_scene("prm/benchmarks/pressurized_ring_2d.prm", "output_stability", "0.025");
     scene = with_initial_displacement(scene, "0.02; 0");
     scene = replace(scene, "set Time step = 0.0005", "set Time step = " + time_step);
-    return replace(scene, "    set Material ids = 0",
-                   "    subsection Boundary conditions\n      subsection Tether\n        set Stiffness = 100\n"
-                   "      end\n    end\n    set Material ids = 0");
+    return with_tether(scene, "100");
   }
 } // namespace
 
