@@ -715,7 +715,9 @@ namespace valsalva
                                   ">: the scene's parts differ from the interrupted run's."));
         p->part->set_displacement(vector_from_cells(*p->part, archive.get(key + "/displacement"), key + "/displacement"));
         p->part->set_velocity(vector_from_cells(*p->part, archive.get(key + "/velocity"), key + "/velocity"));
-        p->have_previous = archive.has(key + "/previous displacement");
+        // A midpoint run keeps no chi^{n-1}: one read from a BDF2 checkpoint would go stale and be
+        // written into this run's checkpoints for a later BDF2 restart.
+        p->have_previous = bdf2_positions() && archive.has(key + "/previous displacement");
         if (p->have_previous)
           p->d_previous = vector_from_cells(*p->part, archive.get(key + "/previous displacement"), key + "/previous displacement");
         p->record->load(archive, key + "/pvd");
