@@ -10,6 +10,9 @@
 //    kinetic energy must agree to 1e-6 and the walls' largest displacement (a small difference
 //    of positions) to 1e-5, relative.
 // An earlier run's checkpoints in the output folder must not disturb a fresh run.
+// The same holds with Coupling/Position update = BDF2, whose step needs the parts' positions one
+// step back (chi^{n-1}): a checkpoint that lost them would restart with a first-order step and
+// the restarted series would differ from step 4 on.
 // The scene (checkpoint_scene.h) has a refined mesh, immersed tethered parts and circulation
 // models; N = 3 steps of 0.25 ms, with a checkpoint every 3 steps: the checkpoint step is also a
 // refinement step, and the last step of the short run refines too.
@@ -44,6 +47,39 @@ namespace
     return times;
   }
 
+  /// The checkpoint scene with the parts moved by BDF2 positions.
+  std::string with_bdf2_positions(const std::string &scene)
+  {
+    return replace(scene, "subsection Coupling\n", "subsection Coupling\n  set Position update = BDF2\n");
+  }
+
+  /// A straight run of 6 steps against 3 steps plus a restart to 6, in folders straight<suffix>
+  /// and restarted<suffix>; @p scene makes the scene text from (output folder, steps).
+  template <typename Scene>
+  void check_restart_identical(const std::string &suffix, const Scene &scene)
+  {
+    const std::string straight = "straight" + suffix, restarted = "restarted" + suffix;
+    out() << "straight run of 6 steps: exit status " << run_scene(scene(straight, 6), straight + ".prm").status
+          << std::endl;
+    out() << "run of 3 steps: exit status " << run_scene(scene(restarted, 3), restarted + ".prm").status << std::endl;
+    out() << "restart to 6 steps: exit status "
+          << run_scene(scene(restarted, 6), restarted + ".prm", {"--restart", restarted}).status << std::endl;
+
+    const auto steps = series_steps(restarted + "/timeseries.csv");
+    bool       once  = steps.size() == 7;
+    for (unsigned int i = 0; once && i < steps.size(); ++i)
+      once = steps[i] == i;
+    out() << "restarted series holds steps 0..6 once each: " << yes_no(once) << std::endl;
+    out() << "time series identical bit for bit: "
+          << yes_no(series_without_wall_time(straight + "/timeseries.csv") ==
+                    series_without_wall_time(restarted + "/timeseries.csv"))
+          << std::endl;
+    out() << "state at step 6 identical bit for bit: "
+          << yes_no(state_lines(straight + "/checkpoints/step-000006/state.txt", false) ==
+                    state_lines(restarted + "/checkpoints/step-000006/state.txt", false))
+          << std::endl;
+  }
+
   double relative_difference(const double a, const double b)
   {
     return std::abs(a - b) / std::max(std::abs(a), std::abs(b));
@@ -68,38 +104,30 @@ int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-  remove_folders({"straight", "restarted", "one_to_two", "two_to_one"});
+  remove_folders({"straight", "restarted", "straight_bdf2", "restarted_bdf2", "one_to_two", "two_to_one"});
 
   // An earlier, longer run in the same folder leaves newer checkpoints (9 and 12): the straight run
   // must not mistake them for its own.
   out() << "earlier run of 12 steps in the same folder: exit status "
         << run_scene(checkpoint_scene("straight", 12, 3), "straight.prm").status << std::endl;
-  out() << "straight run of 6 steps: exit status "
-        << run_scene(checkpoint_scene("straight", 6, 3), "straight.prm").status << std::endl;
-  out() << "run of 3 steps: exit status " << run_scene(checkpoint_scene("restarted", 3, 3), "restarted.prm").status
-        << std::endl;
-  out() << "restart to 6 steps: exit status "
-        << run_scene(checkpoint_scene("restarted", 6, 3), "restarted.prm", {"--restart", "restarted"}).status
-        << std::endl;
-
-  const auto steps = series_steps("restarted/timeseries.csv");
-  bool       once  = steps.size() == 7;
-  for (unsigned int i = 0; once && i < steps.size(); ++i)
-    once = steps[i] == i;
-  out() << "restarted series holds steps 0..6 once each: " << yes_no(once) << std::endl;
-  out() << "time series identical bit for bit: "
-        << yes_no(series_without_wall_time("straight/timeseries.csv") == series_without_wall_time("restarted/timeseries.csv"))
-        << std::endl;
-  out() << "state at step 6 identical bit for bit: "
-        << yes_no(state_lines("straight/checkpoints/step-000006/state.txt", false) ==
-                  state_lines("restarted/checkpoints/step-000006/state.txt", false))
-        << std::endl;
+  check_restart_identical("", [](const std::string &folder, const unsigned int n) {
+    return checkpoint_scene(folder, n, 3);
+  });
   // The short run also wrote the fields of its last step (3); otherwise the records are the same.
   const auto straight_times = pvd_times("straight/fluid.pvd"), restarted_times = pvd_times("restarted/fluid.pvd");
   auto       expected_times = straight_times;
   expected_times.insert(expected_times.begin() + 2, "0.00075");
   out() << "fluid.pvd: the straight run's outputs and step 3's, each once, in order: "
         << yes_no(restarted_times == expected_times) << std::endl;
+
+  out() << "BDF2 positions:" << std::endl;
+  check_restart_identical("_bdf2", [](const std::string &folder, const unsigned int n) {
+    return with_bdf2_positions(checkpoint_scene(folder, n, 3));
+  });
+  // Else the entry was not taken and the check above only repeats the first.
+  out() << "its series differs from the midpoint run's: "
+        << yes_no(series_without_wall_time("straight_bdf2/timeseries.csv") != series_without_wall_time("straight/timeseries.csv"))
+        << std::endl;
 
   if (n_ranks == 2)
     {
