@@ -507,7 +507,7 @@ namespace valsalva
         // A new time step (after a stability-guard stop, say): BDF2's history was taken with the
         // old one, so the next step is BDF1, and step times count from the checkpoint.
         log_ << "Time step changed from " << history.dt << " s (checkpoint) to " << scene_parameters_.time_step
-             << " s: the first step after the restart is BDF1." << std::endl;
+             << " s: the first step after the restart is BDF1 (the fluid's, and the parts' BDF2 positions)." << std::endl;
         history.history_steps = 0;
         time_origin_step_     = step;
         time_origin_          = history.time;

@@ -110,6 +110,7 @@ namespace valsalva
     Vector d_start, U_start;   ///< owned: d^n and U^n
     Vector d_previous;         ///< owned: d^{n-1}, for BDF2 positions (valid if have_previous)
     bool   have_previous = false;
+    double previous_dt   = 0;  ///< the step from d^{n-1} to d^n: BDF2's weights hold for that step only
     Vector d_force, F_force;   ///< with ghosts: where the forces act (chi^{n+1/2}, or chi^{n+1,*} for BDF2), and the forces
     Vector spread;             ///< this part's spread force (fluid velocity layout)
 
@@ -477,11 +478,12 @@ namespace valsalva
             AssertThrow(false, ExcSceneError(message.str()));
           }
         Vector d_new = p->d_start;
-        if (bdf2_positions() && p->have_previous)
+        if (bdf2_positions() && p->have_previous && p->previous_dt == dt)
           {
             // (3/2 chi^{n+1} - 2 chi^n + 1/2 chi^{n-1}) / dt = U^{n+1}. The fluid has its u^{n-1} whenever
-            // the part has chi^{n-1}: both start at the run's first step (a restart from a midpoint
-            // checkpoint, which has no chi^{n-1}, takes one first-order step).
+            // the part has chi^{n-1}: both start at the run's first step. A restart from a midpoint
+            // checkpoint, which has no chi^{n-1}, or with a new time step (the fluid's step is BDF1
+            // then too) takes one first-order step.
             d_new.sadd(4.0 / 3.0, -1.0 / 3.0, p->d_previous);
             d_new.add(2.0 / 3.0 * dt, U_moving);
           }
@@ -493,6 +495,7 @@ namespace valsalva
               p->d_previous = part.make_vector();
             p->d_previous    = p->d_start;
             p->have_previous = true;
+            p->previous_dt   = dt;
           }
         part.set_displacement(d_new);
         part.set_velocity(U_moving);
@@ -719,7 +722,10 @@ namespace valsalva
         // written into this run's checkpoints for a later BDF2 restart.
         p->have_previous = bdf2_positions() && archive.has(key + "/previous displacement");
         if (p->have_previous)
-          p->d_previous = vector_from_cells(*p->part, archive.get(key + "/previous displacement"), key + "/previous displacement");
+          {
+            p->d_previous  = vector_from_cells(*p->part, archive.get(key + "/previous displacement"), key + "/previous displacement");
+            p->previous_dt = archive.get_scalar("fluid/dt");
+          }
         p->record->load(archive, key + "/pvd");
         if (archive.has(key + "/step limit")) // checkpoints written before the column have none
           {
@@ -740,6 +746,7 @@ namespace valsalva
         s.velocities.push_back(p->part->velocity());
         s.previous_displacements.push_back(p->have_previous ? p->d_previous : Vector()); // read only if have_previous
         s.have_previous.push_back(p->have_previous);
+        s.previous_dts.push_back(p->previous_dt);
       }
     return s;
   }
@@ -756,6 +763,7 @@ namespace valsalva
         part.set_displacement(d);
         part.set_velocity(U);
         parts_[i]->have_previous = snapshot.have_previous[i];
+        parts_[i]->previous_dt   = snapshot.previous_dts[i];
         if (parts_[i]->have_previous)
           {
             parts_[i]->d_previous = part.make_vector();

@@ -12,7 +12,9 @@
 // An earlier run's checkpoints in the output folder must not disturb a fresh run.
 // The same holds with Coupling/Position update = BDF2, whose step needs the parts' positions one
 // step back (chi^{n-1}): a checkpoint that lost them would restart with a first-order step and
-// the restarted series would differ from step 4 on.
+// the restarted series would differ from step 4 on. A restart with a new time step must not use
+// chi^{n-1} (taken with the old step; the fluid's first step is BDF1 then too): it must equal,
+// bit for bit, a restart from the same checkpoint with chi^{n-1} removed.
 // The scene (checkpoint_scene.h) has a refined mesh, immersed tethered parts and circulation
 // models; N = 3 steps of 0.25 ms, with a checkpoint every 3 steps: the checkpoint step is also a
 // refinement step, and the last step of the short run refines too.
@@ -80,6 +82,23 @@ namespace
           << std::endl;
   }
 
+  /// A copy of checkpoint folder @p from without the parts' chi^{n-1} (state.txt's "previous
+  /// displacement" lines), as a midpoint run writes it; on rank 0 of MPI_COMM_WORLD.
+  void copy_without_previous_displacements(const std::string &from, const std::string &to)
+  {
+    if (is_root())
+      {
+        std::filesystem::remove_all(to);
+        std::filesystem::copy(from, to, std::filesystem::copy_options::recursive);
+        std::istringstream lines(read_file(from + "/state.txt"));
+        std::ofstream      state(to + "/state.txt");
+        for (std::string line; std::getline(lines, line);)
+          if (line.find("previous displacement") == std::string::npos)
+            state << line << '\n';
+      }
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+
   double relative_difference(const double a, const double b)
   {
     return std::abs(a - b) / std::max(std::abs(a), std::abs(b));
@@ -104,7 +123,8 @@ int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-  remove_folders({"straight", "restarted", "straight_bdf2", "restarted_bdf2", "one_to_two", "two_to_one"});
+  remove_folders({"straight", "restarted", "straight_bdf2", "restarted_bdf2", "without_previous_bdf2", "halved_bdf2",
+                  "halved_without_previous_bdf2", "one_to_two", "two_to_one"});
 
   // An earlier, longer run in the same folder leaves newer checkpoints (9 and 12): the straight run
   // must not mistake them for its own.
@@ -127,6 +147,21 @@ int main(int argc, char **argv)
   // Else the entry was not taken and the check above only repeats the first.
   out() << "its series differs from the midpoint run's: "
         << yes_no(series_without_wall_time("straight_bdf2/timeseries.csv") != series_without_wall_time("straight/timeseries.csv"))
+        << std::endl;
+  const auto halved = [](const std::string &folder) {
+    return replace(with_bdf2_positions(checkpoint_scene(folder, 6, 3)), "set Time step = 0.00025", "set Time step = 0.000125");
+  };
+  copy_without_previous_displacements("restarted_bdf2/checkpoints/step-000003", "without_previous_bdf2");
+  out() << "restarts at step 3 with half the time step: exit status "
+        << run_scene(halved("halved_bdf2"), "halved_bdf2.prm", {"--restart", "restarted_bdf2/checkpoints/step-000003"}).status
+        << ", without chi^{n-1}: exit status "
+        << run_scene(halved("halved_without_previous_bdf2"), "halved_without_previous_bdf2.prm",
+                     {"--restart", "without_previous_bdf2"})
+             .status
+        << std::endl;
+  out() << "  the two identical bit for bit (chi^{n-1} of the old step not used): "
+        << yes_no(series_without_wall_time("halved_bdf2/timeseries.csv") ==
+                  series_without_wall_time("halved_without_previous_bdf2/timeseries.csv"))
         << std::endl;
 
   if (n_ranks == 2)

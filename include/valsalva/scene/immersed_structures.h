@@ -121,6 +121,7 @@ namespace valsalva
       std::vector<dealii::TrilinosWrappers::MPI::Vector> displacements, velocities;
       std::vector<dealii::TrilinosWrappers::MPI::Vector> previous_displacements; ///< BDF2's chi^{n-1}
       std::vector<bool>                                  have_previous;
+      std::vector<double>                                previous_dts; ///< the step that led from chi^{n-1} to chi^n
     };
     Snapshot snapshot() const;
     void     restore(const Snapshot &snapshot);
