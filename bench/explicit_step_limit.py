@@ -24,8 +24,14 @@ Driessen fresh set with its fibres along x, prestretched by 0.3 and 0.6, run at 
 estimate valsalva makes at that prestretch (c the equivalent stretch modulus), to check that
 the re-estimated limit is safe where the at-rest one is not. Writes doc/explicit-step-limit.md.
 
-    bench/explicit_step_limit.py [--reuse]   (from the repository root, after scripts/setup;
+    bench/explicit_step_limit.py [--reuse] [--position-update BDF2]
+                                             (from the repository root, after scripts/setup;
                                               two runs at a time, about 10 minutes)
+
+--position-update BDF2: instead, the neo-Hookean rings of nearly inviscid fluid (the first five
+cases) with the parts moved by BDF2 positions (Coupling/Position update) beside the midpoint rule,
+in the same invocation, at f up to 2.8: does the law, fitted to midpoint runs, hold for BDF2?
+Writes doc/explicit-step-limit-bdf2.md.
 """
 import csv
 import json
@@ -36,9 +42,9 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, executable, option_value  # noqa: E402 (bench/ is on the path: the script's folder)
 if __name__ == "__main__":
-    check_options(__doc__, flags=("--reuse",))
+    check_options(__doc__, flags=("--reuse",), values={"--position-update": ("BDF2",)})
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_explicit_step_limit"
 RHO = 1.0
@@ -59,6 +65,10 @@ VISCOUS_FACTORS = [1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0]
 FIBRE_CASES = [(4, 0.3), (4, 0.6)]
 FIBRE_THICKNESS = 0.01
 ENERGY_GROWTH = 1.1
+# --position-update BDF2: both schemes at these f (BDF2's damping may carry it past the midpoint
+# rule's limit; the linear analysis of doc/coupling.md gives it omega dt up to 1.7).
+POSITION_UPDATES = ("midpoint", "BDF2")
+POSITION_FACTORS = [0.5, 0.7, 0.85, 1.0, 1.2, 1.4, 2.0, 2.8]
 
 
 def predicted_limit(h, c_kpa, thickness):
@@ -93,7 +103,7 @@ DRIESSEN_X_FIBRES = """    set Material ids = 0
 """
 
 
-def scene(tag, refinements, material, thickness, mu, dt, prestretch=0.04, steps=STEPS):
+def scene(tag, refinements, material, thickness, mu, dt, prestretch=0.04, steps=STEPS, position_update="midpoint"):
     # A radial prestretch and two plane waves of 1e-4 cm across the grid-scale wavelengths.
     displacement = (f"{prestretch:g}*(x-0.5) + 1e-4*sin(101*x+37*y); "
                     f"{prestretch:g}*(y-0.5) + 1e-4*sin(173*x-211*y)")
@@ -140,7 +150,7 @@ subsection Structure
 end
 subsection Coupling
   set Max displacement per step = 0.5
-  subsection Part ring
+{"  set Position update = " + position_update + chr(10) if position_update != "midpoint" else ""}  subsection Part ring
     set Kernel = IB_3
   end
 end
@@ -182,6 +192,58 @@ def run(job):
     summary, energies, _ = run_ring(tag, scene(tag, refinements, neo_hookean(c_kpa), thickness, mu, dt))
     row = dict(case=job[0], h=h, c=c_kpa, t=thickness, mu=mu, factor=factor, dt=dt, limit=predicted_limit(h, c_kpa, thickness))
     return verdict(row, summary, energies)
+
+
+def run_position_update(job):
+    (refinements, c_kpa, thickness, mu), factor, update = job
+    h = spacing(refinements)
+    dt = factor * predicted_limit(h, c_kpa, thickness)
+    tag = f"r{refinements}_c{c_kpa:g}_t{thickness:g}_mu{mu:g}_f{factor:g}" + ("" if update == "midpoint" else f"_{update}")
+    summary, energies, _ = run_ring(tag, scene(tag, refinements, neo_hookean(c_kpa), thickness, mu, dt,
+                                               position_update=update))
+    row = dict(case=job[0], update=update, factor=factor, dt=dt)
+    return verdict(row, summary, energies)
+
+
+def bracket(rows):
+    """(largest stable f, smallest unstable f) of @p rows, '-' where there is none."""
+    stable = [r["factor"] for r in rows if r["stable"]]
+    unstable = [r["factor"] for r in rows if not r["stable"]]
+    return (f"{max(stable):g}" if stable else "-", f"{min(unstable):g}" if unstable else "-")
+
+
+def main_position_update():
+    """The inviscid neo-Hookean cases with both position updates: doc/explicit-step-limit-bdf2.md."""
+    WORK.mkdir(parents=True, exist_ok=True)
+    cases = [case for case in CASES if case[3] < 0.1]
+    jobs = [(case, f, update) for case in cases for update in POSITION_UPDATES for f in POSITION_FACTORS]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        rows = list(pool.map(run_position_update, jobs))
+    wall = {u: sum(r["wall"] for r in rows if r["update"] == u) for u in POSITION_UPDATES}
+    lines = ["# The explicit coupling's step limit for a thin wall: BDF2 positions", "",
+             "`bench/explicit_step_limit.py --position-update BDF2` (two runs at a time, " + ("--reuse: unchanged runs "
+             "read from an earlier invocation, " if "--reuse" in sys.argv else "") + "the runs' wall times "
+             + ", ".join(f"{u} {wall[u]:.0f} s" for u in POSITION_UPDATES) + "; machine of doc/performance.md). "
+             "The thin rings of [explicit-step-limit.md](explicit-step-limit.md) in nearly inviscid fluid (mu 1 cP), "
+             f"{STEPS} steps at dt = f dt_max with dt_max = {LAW_CONSTANT} sqrt(rho h^3 / (c t)), with the parts moved "
+             "by the midpoint rule (the law was fitted to it) and by BDF2 positions (`Coupling/Position update`, "
+             "doc/coupling.md). Unstable: the total energy rises above "
+             f"{ENERGY_GROWTH} times its initial value or the run stops.", "",
+             "| h | c (kPa) | t (cm) | midpoint: largest stable f | midpoint: smallest unstable f | "
+             "BDF2: largest stable f | BDF2: smallest unstable f |", "|---|---|---|---|---|---|---|"]
+    for case in cases:
+        brackets = [bracket([r for r in rows if r["case"] == case and r["update"] == u]) for u in POSITION_UPDATES]
+        lines.append(f"| 1/{round(1 / spacing(case[0]))} | {case[1]:g} | {case[2]:g} | "
+                     + " | ".join(f"{a} | {b}" for a, b in brackets) + " |")
+    lines += ["", "Every run:", "", "| h | c (kPa) | t (cm) | position update | f | dt (s) | steps run | "
+              "max energy / initial | verdict | wall time (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        refinements, c_kpa, thickness, _ = r["case"]
+        lines.append(f"| 1/{round(1 / spacing(refinements))} | {c_kpa:g} | {thickness:g} | {r['update']} | "
+                     f"{r['factor']:g} | {r['dt']:.3g} | {r['steps']} | {r['growth']:.3g} | "
+                     f"{'stable' if r['stable'] else 'unstable: ' + r['why']} | {r['wall']:.0f} |")
+    (ROOT / "doc" / "explicit-step-limit-bdf2.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
 
 
 def fibre_limits(case):
@@ -282,4 +344,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    main_position_update() if option_value("--position-update", ("BDF2",)) else main()

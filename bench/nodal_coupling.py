@@ -74,7 +74,8 @@ def points_of(log_text):
 def run_2d(job):
     tag, points, refinement = job
     text = valve_2d_scene(end_time=END, output=str(WORK / slug(tag)), output_interval=0, coupling_points=points,
-                          leaflet_refinement=refinement, description=f"nodal coupling bench: {tag}")
+                          leaflet_refinement=refinement, description=f"nodal coupling bench: {tag}",
+                          position_update="midpoint")
     summary, log_text = execute(text, tag, [str(VALSALVA)])
     row = dict(tag=tag, status=summary["status"], wall=summary.get("wall_time", 0), parts=points_of(log_text))
     if summary["status"] != "completed":

@@ -45,7 +45,7 @@ def run(job):
     tag, spacing, kernel = job
     # grad_div 1: the study was run before the scene's grad-div was raised (valve_2d_sealing.py).
     text = valve_2d_scene(spacing=spacing, kernel=kernel, end_time=END, output=str(WORK / tag), output_interval=0,
-                          description=f"valve 2D accuracy-cost: {tag}", grad_div=1)
+                          description=f"valve 2D accuracy-cost: {tag}", grad_div=1, position_update="midpoint")
     prm = WORK / f"{tag}.prm"
     summary_file = WORK / tag / "summary.json"
     if not ("--reuse" in sys.argv and prm.exists() and prm.read_text() == text and summary_file.exists()):

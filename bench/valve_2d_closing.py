@@ -37,7 +37,7 @@ LEAK_WINDOW = (0.36, 0.5)
 def run(angle):
     tag = f"open-{angle}"
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), output_interval=400, open_degrees=angle,
-                          description=f"valve 2D, leaflets meshed {angle} degrees open")
+                          description=f"valve 2D, leaflets meshed {angle} degrees open", position_update="midpoint")
     return (angle, *run_scene(WORK, tag, text))
 
 

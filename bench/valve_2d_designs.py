@@ -67,7 +67,7 @@ def run(design):
     # and the grad-div 100 of the scene (valve_2d_sealing.py).
     arguments = {"leaflet_viscosity": 0, "tip_y": 0.05, "grad_div": 1, **arguments}
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), output_interval=400,
-                          description=f"valve 2D design: {tag}", **arguments)
+                          description=f"valve 2D design: {tag}", position_update="midpoint", **arguments)
     return (tag, *run_scene(WORK, tag, text))
 
 

@@ -23,7 +23,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import check_options, option_value, with_position_update  # noqa: E402
+from study_tools import check_options, option_value  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",), values={"--jobs": int, "--position-update": ("BDF2",)})
 from valve_2d_designs import mean_backflow, run_all, run_scene, status_text  # noqa: E402
@@ -56,11 +56,9 @@ WINDOWS = [0.38, 0.42, 0.46]  # starts of the 2 ms windows of early diastole
 def run(design):
     tag, _, arguments = design
     # Against the elastic leaflets with touching tips that the design study chose (grad-div 1).
-    arguments = {"output_interval": 400, "leaflet_viscosity": 0, "tip_y": 0.05, "grad_div": 1, **arguments}
-    position_update = arguments.pop("position_update", None)
+    arguments = {"output_interval": 400, "leaflet_viscosity": 0, "tip_y": 0.05, "grad_div": 1,
+                 "position_update": "midpoint", **arguments}
     text = valve_2d_scene(end_time=END, output=str(WORK / tag), description=f"valve 2D ringing: {tag}", **arguments)
-    if position_update:
-        text = with_position_update(text, position_update)
     return (tag, *run_scene(WORK, tag, text))
 
 

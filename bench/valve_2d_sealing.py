@@ -46,7 +46,8 @@ def run(design):
     tag, _, arguments = design
     # Against the scene as it was before this study: grad-div 1.
     arguments = {"output_interval": 400, "grad_div": 1, **arguments}
-    text = valve_2d_scene(end_time=END, output=str(WORK / tag), description=f"valve 2D sealing: {tag}", **arguments)
+    text = valve_2d_scene(end_time=END, output=str(WORK / tag), description=f"valve 2D sealing: {tag}",
+                          position_update="midpoint", **arguments)
     return (tag, *run_scene(WORK, tag, text))
 
 

@@ -23,6 +23,15 @@ ROOT_GAP = 0.02           # between the leaflet's root and the wall, cm
 # ml/mmHg) become R * D_eff and C / D_eff, and a 2D flow Q (ml/s per cm) is Q * D_eff in ml/s.
 EFFECTIVE_DEPTH = math.pi * HALF_WIDTH / 2
 
+# Why the scene's parts move by BDF2 positions (the comment in the block).
+POSITION_UPDATE_BDF2 = '''  # The leaflets move by BDF2 positions (doc/coupling.md, "Position update"). The midpoint rule
+  # with the fluid's BDF2 grows an oscillation by (omega dt)^2 / 4 per step: closed under load,
+  # purely elastic leaflets rang on their stops, their energy swinging by 18569-23917 erg/cm and
+  # points at 254-314 cm/s, pumping 17.6 ml/s back through the closed valve; BDF2 damps it (9-77
+  # erg/cm, 0-1 cm/s, 6.3 ml/s; doc/valve-2d-ringing-bdf2.md).
+  set Position update = BDF2
+'''
+
 
 def sinus_map():
     """The straight channel [x0, x1] x [-r, r] mapped onto the channel with sinuses: y scaled by
@@ -107,7 +116,8 @@ def band(level):
 def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", output="output/valve_2d",
                    leaflet_modulus=100, leaflet_viscosity=10, tether=2000, stop=5000, stop_damping=3, tip_y=0.0, open_degrees=25,
                    thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve",
-                   band_level=0, point_density=2, grad_div=10, coupling_points="quadrature", leaflet_refinement=1):
+                   band_level=0, point_density=2, grad_div=10, coupling_points="quadrature", leaflet_refinement=1,
+                   position_update="BDF2"):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
     meshed swung open by this angle about their hinges, and stopped in the closed position;
@@ -115,7 +125,10 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
     the leaflets are refined this many times (0: the uniform grid); point_density: Lagrangian
     points per Eulerian node spacing; grad_div: the fluid's grad-div stabilization;
     coupling_points: quadrature or nodes (Coupling/Part/Coupling points); leaflet_refinement:
-    the leaflets get this many times more cells along their length."""
+    the leaflets get this many times more cells along their length; position_update: midpoint or
+    BDF2 (Coupling/Position update; the studies run before BDF2 existed pin midpoint, which
+    writes no entry, so that their scenes are the ones their reports were measured on)."""
+    assert position_update in ("midpoint", "BDF2"), f"position_update: midpoint or BDF2, not {position_update}"
     open_angle = math.radians(open_degrees)
     nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
@@ -167,7 +180,10 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
 # swinging by half its value every 0.5 ms, points at 200-500 cm/s), which pumps 15-17 ml/s
 # back through the closed valve; halving dt takes a third of that out, and a leaflet viscosity
 # of 10 P all of it (doc/valve-2d-ringing.md) at no extra cost. The viscosity is explicit too:
-# keep it below about rho h^2 / (4 dt) for the leaflets' node spacing h.
+# keep it below about rho h^2 / (4 dt) for the leaflets' node spacing h. That ringing was the
+# coupling's midpoint position update's (Coupling below): with BDF2 positions the elastic leaflets
+# are as quiet as the viscous ones. The scene keeps the 10 P (tissue is viscoelastic, and it
+# leaks a little less: 5.6 against 6.3 ml/s, doc/valve-2d-ringing-bdf2.md).
 #
 # Why a stop: a closed 3D leaflet carries the diastolic load by circumferential tension between
 # its commissures. A 2D section has no such direction: a strip hinged at the wall can only bend,
@@ -226,7 +242,7 @@ subsection Structure
 {parts}end
 
 subsection Coupling
-{band(band_level)}  subsection Part leaflet-upper
+{POSITION_UPDATE_BDF2 if position_update == "BDF2" else ""}{band(band_level)}  subsection Part leaflet-upper
     set Kernel        = {kernel}
 {f"    set Point density = {point_density:g}" + chr(10) if point_density != 2 else ""}{coupling_points_entry}  end
   subsection Part leaflet-lower
