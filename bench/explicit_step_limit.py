@@ -30,7 +30,7 @@ the re-estimated limit is safe where the at-rest one is not. Writes doc/explicit
 
 --position-update BDF2: instead, the neo-Hookean rings of nearly inviscid fluid (the first five
 cases) with the parts moved by BDF2 positions (Coupling/Position update) beside the midpoint rule,
-in the same invocation, at f up to 2.8: does the law, fitted to midpoint runs, hold for BDF2?
+in the same invocation, at f up to 16: does the law, fitted to midpoint runs, hold for BDF2?
 Writes doc/explicit-step-limit-bdf2.md.
 """
 import csv
@@ -68,7 +68,7 @@ ENERGY_GROWTH = 1.1
 # --position-update BDF2: both schemes at these f (BDF2's damping may carry it past the midpoint
 # rule's limit; the linear analysis of doc/coupling.md gives it omega dt up to 1.7).
 POSITION_UPDATES = ("midpoint", "BDF2")
-POSITION_FACTORS = [0.5, 0.7, 0.85, 1.0, 1.2, 1.4, 2.0, 2.8]
+POSITION_FACTORS = [0.5, 0.7, 0.85, 1.0, 1.2, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0, 11.3, 16.0]
 
 
 def predicted_limit(h, c_kpa, thickness):
