@@ -8,7 +8,12 @@ namespace valsalva::coupling
 {
   double ThinWallStepLimit::estimate() const
   {
-    return fitted_constant * std::sqrt(density * spacing * spacing * spacing / (modulus * thickness));
+    return fitted_constant() * std::sqrt(density * spacing * spacing * spacing / (modulus * thickness));
+  }
+
+  double ThinWallStepLimit::midpoint_estimate() const
+  {
+    return midpoint_constant * std::sqrt(density * spacing * spacing * spacing / (modulus * thickness));
   }
 
   bool ThinWallStepLimit::thin(const double half_support) const
@@ -18,7 +23,7 @@ namespace valsalva::coupling
 
   double ThinWallStepLimit::viscous_number() const
   {
-    return viscosity / density * estimate() / (spacing * spacing);
+    return viscosity / density * midpoint_estimate() / (spacing * spacing);
   }
 
   std::string ThinWallStepLimit::describe(const std::string &part_name, const double dt) const
@@ -32,8 +37,8 @@ namespace valsalva::coupling
              << ", where viscosity damps the wall's grid-scale modes (doc/performance.md)";
         return line.str();
       }
-    line << "Part " << part_name << ": thin-wall step limit about " << estimate() << " s (" << fitted_constant
-         << " sqrt(rho h^3 / (c t)) with h = " << spacing << " cm, c = " << modulus / units::kPa << " kPa"
+    line << "Part " << part_name << ": thin-wall step limit about " << estimate() << " s (" << fitted_constant()
+         << " sqrt(rho h^3 / (c t))" << (bdf2_positions ? " for BDF2 positions" : "") << " with h = " << spacing << " cm, c = " << modulus / units::kPa << " kPa"
          << (modulus_origin.empty() ? "" : " (" + modulus_origin + ")") << ", t = " << thickness
          << " cm from its volume and surface; doc/performance.md)";
     if (const std::string text = warning(part_name, dt); !text.empty())

@@ -224,6 +224,7 @@ namespace valsalva
     limit.viscosity = fluid_.parameters().viscosity;
     limit.spacing   = p.coupling->spacing() / std::pow(2.0, levels_to_come);
     limit.thickness = p.thickness;
+    limit.bdf2_positions = bdf2_positions();
     limit.modulus   = p.forces->largest_stretch_modulus(d, limit.spacing);
     if (limit.modulus <= 0 || !limit.thin(coupling::half_support(p.coupling->parameters().kernel)))
       return {};

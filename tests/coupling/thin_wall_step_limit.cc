@@ -13,6 +13,11 @@
 //    prediction, which bench/explicit_step_limit.py brackets at three grids);
 //  - with mu = 0.2 P (nu dt_max / h^2 = 0.11, where the bench found every run up to 8 dt_max
 //    stable) the dry run says the limit is not estimated, and does not warn at 2 dt_max.
+// With Coupling/Position update = BDF2 the law's constant is 3.1, not 0.55 (step_limit.h): the
+// bench's BDF2 rings (doc/explicit-step-limit-bdf2.md) were stable at 4 dt_max and unstable at 5.6,
+// in all five cases. Expected: at 2 dt_max the dry run does not warn (2 is 0.35 of the BDF2
+// estimate) and the ring's energy stays within 1.1 of its initial value over the 300 steps;
+// at 8 dt_max (1.4 times the BDF2 estimate) the dry run warns, and the run grows or stops.
 #include "coupled_rings.h"
 
 #include <cmath>
@@ -24,7 +29,7 @@ namespace
   const double spacing = 1.0 / 32, thickness = 0.01, modulus = 3000; // cm, cm, dyn/cm^2
   const double dt_max  = 0.55 * std::sqrt(spacing * spacing * spacing / (modulus * thickness));
 
-  std::string thin_ring(const double dt, const double viscosity = 0.01)
+  std::string thin_ring(const double dt, const double viscosity = 0.01, const std::string &position_update = "midpoint")
   {
     std::ostringstream scene;
     scene << "subsection Scene\n  set Dimension = 2\n  set Effects = fluid, structure, coupling\n"
@@ -42,7 +47,8 @@ namespace
           << "    set Initial displacement = 0.04*(x-0.5) + 1e-4*sin(101*x+37*y); 0.04*(y-0.5) + 1e-4*sin(173*x-211*y)\n"
           << "    set Material ids = 0\n    subsection Material 0\n      set Law = neo-Hookean\n"
           << "      set Shear modulus c = 0.3\n    end\n  end\nend\n"
-          << "subsection Coupling\n  subsection Part ring\n    set Kernel = IB_3\n  end\nend\n";
+          << "subsection Coupling\n  set Position update = " << position_update
+          << "\n  subsection Part ring\n    set Kernel = IB_3\n  end\nend\n";
     return scene.str();
   }
 
@@ -91,4 +97,18 @@ int main(int argc, char **argv)
   out() << "run at 2 dt_max grows or stops: " << (grew ? "yes" : "NO") << std::endl;
   if (!grew && is_root())
     std::cerr << "energy growth at 2 dt_max: " << energy_growth() << std::endl;
+
+  const auto bdf2_below = run_scene(thin_ring(2 * dt_max, 0.01, "BDF2"), "thin_wall.prm", {"--dry-run"});
+  out() << "BDF2 positions, dry run at 2 dt_max: reports the BDF2 law: "
+        << (contains(bdf2_below.log, "3.1 sqrt(rho h^3 / (c t)) for BDF2 positions") ? "yes" : "NO")
+        << ", warns: " << (contains(bdf2_below.log, "Warning") ? "YES" : "no") << std::endl;
+  const auto bdf2_above = run_scene(thin_ring(8 * dt_max, 0.01, "BDF2"), "thin_wall.prm", {"--dry-run"});
+  out() << "BDF2 positions, dry run at 8 dt_max: warns: " << (contains(bdf2_above.log, "Warning: Time stepping") ? "yes" : "NO")
+        << std::endl;
+  out() << "BDF2 positions, run at 2 dt_max: ";
+  if (run_scene_reporting_status(thin_ring(2 * dt_max, 0.01, "BDF2"), "thin_wall.prm").status == 0)
+    check_range("max energy / initial", energy_growth(), 0, 1.1);
+  const auto bdf2_fast = run_scene(thin_ring(8 * dt_max, 0.01, "BDF2"), "thin_wall.prm");
+  out() << "BDF2 positions, run at 8 dt_max grows or stops: "
+        << (bdf2_fast.status != 0 || energy_growth() > 1.1 ? "yes" : "NO") << std::endl;
 }

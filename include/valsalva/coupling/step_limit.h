@@ -18,6 +18,14 @@
  * It holds where the fluid's viscosity is too weak to damp those modes within a step
  * (nu dt_max / h^2 small). An estimate to choose dt by, not a bound; for the leaflets it is the
  * wall's law with their stiffness, checked against the runs in doc/explicit-step-limit.md.
+ *
+ * The constant 0.55 is the midpoint position update's. That rule grows every oscillation by
+ * (omega dt)^2 / 4 per step (doc/coupling.md, "Position update"), and the limit is where this
+ * growth of the grid-scale modes outruns the fluid's damping. BDF2 positions damp them instead:
+ * on the same rings (bench/explicit_step_limit.py --position-update BDF2,
+ * doc/explicit-step-limit-bdf2.md) every case was stable at 4 times the midpoint law's dt_max
+ * and unstable at 5.6, at three grids, two moduli and two thicknesses; the BDF2 constant is
+ * 0.55 x 5.6 = 3.1, with the same safe fraction (0.7 x 3.1 = 2.2 = 0.55 x 4, the largest stable).
  */
 #include <string>
 
@@ -25,7 +33,8 @@ namespace valsalva::coupling
 {
   struct ThinWallStepLimit
   {
-    static constexpr double fitted_constant = 0.55;
+    static constexpr double midpoint_constant = 0.55;
+    static constexpr double bdf2_constant     = 3.1;
     /// The measured limits lie between 0.7 and 1.0 of the estimate (3D demo, 2D ring): below
     /// this fraction every run was stable.
     static constexpr double safe_fraction = 0.7;
@@ -41,12 +50,21 @@ namespace valsalva::coupling
     /// Where the modulus comes from, for the log ("" : the neo-Hookean law's c).
     std::string modulus_origin;
     double thickness = 0; ///< t (cm)
+    bool   bdf2_positions = false; ///< Coupling/Position update = BDF2 (else midpoint)
+
+    /// The law's constant for the position update.
+    double fitted_constant() const { return bdf2_positions ? bdf2_constant : midpoint_constant; }
 
     /// dt_max (s).
     double estimate() const;
+    /// dt_max of the midpoint rule (s): 1 / omega of the wall's grid-scale mode up to a constant,
+    /// whatever the scheme.
+    double midpoint_estimate() const;
     /// The wall is thinner than the kernel's support (2 @p half_support h).
     bool thin(const double half_support) const;
-    /// nu dt_max / h^2: the law holds where it is small (inertia-dominated grid-scale modes).
+    /// nu dt_max / h^2 with the midpoint rule's dt_max, i.e. nu / (omega h^2) of the mode, a property
+    /// of the mode and not of the scheme: the law holds where it is small (inertia-dominated modes;
+    /// the BDF2 rings were checked up to 0.008 by this measure).
     double viscous_number() const;
     /// One log line: the estimate, its inputs, and a warning when @p dt is above safe_fraction of
     /// it; or, in the viscous regime, that the law does not apply.
