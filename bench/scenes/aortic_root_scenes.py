@@ -199,6 +199,12 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 # in a long diastole (seen at n = 12 of the demo grid from 40 ms after the load, at grad-div 10,
 # slowed but not stopped by a smaller dt), Grad-div stabilization = 100 held it there
 # (doc/performance.md, "A growth the law does not explain").
+# These limits are the midpoint rule's. The scene moves its parts by BDF2 positions (Coupling,
+# below), for which the thin rings' limit is 5.6 times higher (doc/explicit-step-limit-bdf2.md;
+# the log's estimate then uses 3.1 instead of 0.55), and on the demo's n = 12 grid the beat ran
+# with BDF2 at twice the midpoint runs' step with the same flow to 0.3 ml/s (doc/performance.md,
+# "With BDF2 in 3D"). So Time step = 5e-5 (16000 steps per cycle, half the cost below) is likely
+# stable here; the paper's dt is kept until a run at this grid shows it.
 # Expected cost (doc/performance.md, "The aortic root scenes"): 32000 steps per cycle, estimated
 # from short runs at about 1100 core-hours and 17 hours per cycle on 64 ranks (the fluid solve
 # sets it; the 0.43 mm variant at dt 6e-6 s: about 29000 core-hours), about 1 GB per rank.
