@@ -185,23 +185,16 @@ def verdict(row, summary, energies):
 
 
 def run(job):
-    (refinements, c_kpa, thickness, mu), factor = job
-    h = spacing(refinements)
-    dt = factor * predicted_limit(h, c_kpa, thickness)
-    tag = f"r{refinements}_c{c_kpa:g}_t{thickness:g}_mu{mu:g}_f{factor:g}"
-    summary, energies, _ = run_ring(tag, scene(tag, refinements, neo_hookean(c_kpa), thickness, mu, dt))
-    row = dict(case=job[0], h=h, c=c_kpa, t=thickness, mu=mu, factor=factor, dt=dt, limit=predicted_limit(h, c_kpa, thickness))
-    return verdict(row, summary, energies)
-
-
-def run_position_update(job):
-    (refinements, c_kpa, thickness, mu), factor, update = job
+    """One neo-Hookean ring run: job = (case, factor) or (case, factor, position update)."""
+    (refinements, c_kpa, thickness, mu), factor, *rest = job
+    update = rest[0] if rest else "midpoint"
     h = spacing(refinements)
     dt = factor * predicted_limit(h, c_kpa, thickness)
     tag = f"r{refinements}_c{c_kpa:g}_t{thickness:g}_mu{mu:g}_f{factor:g}" + ("" if update == "midpoint" else f"_{update}")
     summary, energies, _ = run_ring(tag, scene(tag, refinements, neo_hookean(c_kpa), thickness, mu, dt,
                                                position_update=update))
-    row = dict(case=job[0], update=update, factor=factor, dt=dt)
+    row = dict(case=job[0], update=update, h=h, c=c_kpa, t=thickness, mu=mu, factor=factor, dt=dt,
+               limit=predicted_limit(h, c_kpa, thickness))
     return verdict(row, summary, energies)
 
 
@@ -218,7 +211,7 @@ def main_position_update():
     cases = [case for case in CASES if case[3] < 0.1]
     jobs = [(case, f, update) for case in cases for update in POSITION_UPDATES for f in POSITION_FACTORS]
     with ThreadPoolExecutor(max_workers=2) as pool:
-        rows = list(pool.map(run_position_update, jobs))
+        rows = list(pool.map(run, jobs))
     wall = {u: sum(r["wall"] for r in rows if r["update"] == u) for u in POSITION_UPDATES}
     lines = ["# The explicit coupling's step limit for a thin wall: BDF2 positions", "",
              "`bench/explicit_step_limit.py --position-update BDF2` (two runs at a time, " + ("--reuse: unchanged runs "

@@ -6,14 +6,19 @@
 
 namespace valsalva::coupling
 {
+  double ThinWallStepLimit::time_scale() const
+  {
+    return std::sqrt(density * spacing * spacing * spacing / (modulus * thickness));
+  }
+
   double ThinWallStepLimit::estimate() const
   {
-    return fitted_constant() * std::sqrt(density * spacing * spacing * spacing / (modulus * thickness));
+    return fitted_constant() * time_scale();
   }
 
   double ThinWallStepLimit::midpoint_estimate() const
   {
-    return midpoint_constant * std::sqrt(density * spacing * spacing * spacing / (modulus * thickness));
+    return midpoint_constant * time_scale();
   }
 
   bool ThinWallStepLimit::thin(const double half_support) const

@@ -502,7 +502,8 @@ namespace valsalva
     const unsigned int step = archive.get_count("run/step");
     time_origin_step_       = archive.get_count("run/time origin step");
     time_origin_            = archive.get_scalar("run/time origin");
-    if (history.dt != scene_parameters_.time_step)
+    const bool new_time_step = history.dt != scene_parameters_.time_step;
+    if (new_time_step)
       {
         // A new time step (after a stability-guard stop, say): BDF2's history was taken with the
         // old one, so the next step is BDF1, and step times count from the checkpoint.
@@ -523,7 +524,7 @@ namespace valsalva
       circulation_->load(archive);
     if (immersed_)
       {
-        immersed_->load(archive);
+        immersed_->load(archive, !new_time_step);
         if (load_balance_ && load_balance_->weighted())
           {
             immersed_->place_points();

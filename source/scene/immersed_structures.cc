@@ -110,7 +110,6 @@ namespace valsalva
     Vector d_start, U_start;   ///< owned: d^n and U^n
     Vector d_previous;         ///< owned: d^{n-1}, for BDF2 positions (valid if have_previous)
     bool   have_previous = false;
-    double previous_dt   = 0;  ///< the step from d^{n-1} to d^n: BDF2's weights hold for that step only
     Vector d_force, F_force;   ///< with ghosts: where the forces act (chi^{n+1/2}, or chi^{n+1,*} for BDF2), and the forces
     Vector spread;             ///< this part's spread force (fluid velocity layout)
 
@@ -479,12 +478,12 @@ namespace valsalva
             AssertThrow(false, ExcSceneError(message.str()));
           }
         Vector d_new = p->d_start;
-        if (bdf2_positions() && p->have_previous && p->previous_dt == dt)
+        if (bdf2_positions() && p->have_previous)
           {
             // (3/2 chi^{n+1} - 2 chi^n + 1/2 chi^{n-1}) / dt = U^{n+1}. The fluid has its u^{n-1} whenever
             // the part has chi^{n-1}: both start at the run's first step. A restart from a midpoint
-            // checkpoint, which has no chi^{n-1}, or with a new time step (the fluid's step is BDF1
-            // then too) takes one first-order step.
+            // checkpoint, which has no chi^{n-1}, or with a new time step (load() drops chi^{n-1};
+            // the fluid's step is BDF1 then too) takes one first-order step.
             d_new.sadd(4.0 / 3.0, -1.0 / 3.0, p->d_previous);
             d_new.add(2.0 / 3.0 * dt, U_moving);
           }
@@ -496,7 +495,6 @@ namespace valsalva
               p->d_previous = part.make_vector();
             p->d_previous    = p->d_start;
             p->have_previous = true;
-            p->previous_dt   = dt;
           }
         part.set_displacement(d_new);
         part.set_velocity(U_moving);
@@ -707,7 +705,7 @@ namespace valsalva
   }
 
   template <int dim>
-  void ImmersedStructures<dim>::load(const io::StateArchive &archive)
+  void ImmersedStructures<dim>::load(const io::StateArchive &archive, const bool keep_history)
   {
     base_level_ = archive.get_count("coupling/base level");
     fluid_mesh_changed();
@@ -720,13 +718,11 @@ namespace valsalva
         p->part->set_displacement(vector_from_cells(*p->part, archive.get(key + "/displacement"), key + "/displacement"));
         p->part->set_velocity(vector_from_cells(*p->part, archive.get(key + "/velocity"), key + "/velocity"));
         // A midpoint run keeps no chi^{n-1}: one read from a BDF2 checkpoint would go stale and be
-        // written into this run's checkpoints for a later BDF2 restart.
-        p->have_previous = bdf2_positions() && archive.has(key + "/previous displacement");
+        // written into this run's checkpoints for a later BDF2 restart. Nor does a run with a new
+        // time step: chi^{n-1} was taken with the old one.
+        p->have_previous = keep_history && bdf2_positions() && archive.has(key + "/previous displacement");
         if (p->have_previous)
-          {
-            p->d_previous  = vector_from_cells(*p->part, archive.get(key + "/previous displacement"), key + "/previous displacement");
-            p->previous_dt = archive.get_scalar("fluid/dt");
-          }
+          p->d_previous = vector_from_cells(*p->part, archive.get(key + "/previous displacement"), key + "/previous displacement");
         p->record->load(archive, key + "/pvd");
         if (archive.has(key + "/step limit")) // checkpoints written before the column have none
           {
@@ -747,7 +743,6 @@ namespace valsalva
         s.velocities.push_back(p->part->velocity());
         s.previous_displacements.push_back(p->have_previous ? p->d_previous : Vector()); // read only if have_previous
         s.have_previous.push_back(p->have_previous);
-        s.previous_dts.push_back(p->previous_dt);
       }
     return s;
   }
@@ -764,7 +759,6 @@ namespace valsalva
         part.set_displacement(d);
         part.set_velocity(U);
         parts_[i]->have_previous = snapshot.have_previous[i];
-        parts_[i]->previous_dt   = snapshot.previous_dts[i];
         if (parts_[i]->have_previous)
           {
             parts_[i]->d_previous = part.make_vector();

@@ -55,6 +55,8 @@ namespace valsalva::coupling
     /// The law's constant for the position update.
     double fitted_constant() const { return bdf2_positions ? bdf2_constant : midpoint_constant; }
 
+    /// sqrt(rho h^3 / (c t)) (s): the law without its constant.
+    double time_scale() const;
     /// dt_max (s).
     double estimate() const;
     /// dt_max of the midpoint rule (s): 1 / omega of the wall's grid-scale mode up to a constant,

@@ -113,7 +113,9 @@ namespace valsalva
     /// read them), the output records and the band's base level, for a checkpoint.
     void save(io::StateArchive &archive) const;
     /// Puts back what save() wrote, after the fluid mesh was loaded: the couplings search again.
-    void load(const io::StateArchive &archive);
+    /// Without @p keep_history (a restart with a new time step) the parts' chi^{n-1} is dropped:
+    /// BDF2 positions then take one first-order step, as the fluid takes one BDF1 step.
+    void load(const io::StateArchive &archive, const bool keep_history);
 
     /// The parts' state at the start of a step, kept so that a failed step can be undone.
     struct Snapshot
@@ -121,7 +123,6 @@ namespace valsalva
       std::vector<dealii::TrilinosWrappers::MPI::Vector> displacements, velocities;
       std::vector<dealii::TrilinosWrappers::MPI::Vector> previous_displacements; ///< BDF2's chi^{n-1}
       std::vector<bool>                                  have_previous;
-      std::vector<double>                                previous_dts; ///< the step that led from chi^{n-1} to chi^n
     };
     Snapshot snapshot() const;
     void     restore(const Snapshot &snapshot);
