@@ -25,7 +25,8 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
 
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
 refined with the grid (bench/demo_3d_accuracy.py --leaflets-with-grid).
---end T: the run's end (0.42 s if not given; the LV pressure falls below the aortic near 0.30 s).
+--end T: the run's end (0.42 s if not given; the LV pressure falls below the aortic near 0.30 s). A run
+past the next systole's onset (0.8 s, the waveform's period) is analysed as one beat to there.
 --dt DT: the step (if not given, study_tools.LOADED_LEAFLET_STEPS: 1e-4, 6.25e-5 and 4e-5 s at
 n = 8, 12 and 16, below the loaded leaflets' step limit). --grad-div G: Fluid/Grad-div
 stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' delta kernel instead
@@ -184,12 +185,18 @@ def opening_windows(folder, outputs, t, gradient, backflow_volume, density, at):
     return rows
 
 
-def analyse(rows, folder, density):
+def analyse(rows, folder, density, cycle):
+    # One beat: a run past the next systole's onset (the LV waveform's next period, 0.8 s) is
+    # analysed to there; after it the LV's contraction bulges the closed leaflets and opens them.
+    next_systole = cycle * np.ceil(float(rows[0]["time"]) / cycle + 1e-9)
+    beat_end = next_systole if float(rows[-1]["time"]) > next_systole + 1e-9 else None
+    if beat_end is not None:
+        rows = [r for r in rows if float(r["time"]) <= beat_end + 1e-9]
     t, q, dt = column(rows, "time"), column(rows, "Q_in"), column(rows, "dt")
     # The pressures across the valve: the inlet's (the LV's less the source resistance's drop) and the outlet's.
     lv, aortic = column(rows, "P_in"), column(rows, "P_out")
     forward, backward = flow_volumes(list(t), list(q))
-    result = dict(forward=forward, backward=backward, peak_flow=q.max(), t_peak_flow=t[q.argmax()],
+    result = dict(beat_end=beat_end, end=t[-1], forward=forward, backward=backward, peak_flow=q.max(), t_peak_flow=t[q.argmax()],
                   peak_speed=column(rows, "max_velocity").max(), peak_lv=column(rows, "P_LV").max(), peak_inlet=lv.max(), peak_aortic=aortic.max(),
                   end_aortic=aortic[-1], opens=first_time(t, lv >= aortic),
                   displacement=largest(rows, "leaflet-", "max_displacement"),
@@ -216,7 +223,8 @@ def analyse(rows, folder, density):
     k = int(np.searchsorted(t, result["ejection_end"]))
     while k > 0 and q[k] <= 0:  # the flow can reverse before the pressures cross (2.4 ms before, n = 12 half open)
         k -= 1
-    closing = closing_volume(list(t[k:]), list(q[k:]), list(dt[k:]))
+    # From there: a diastole's later forward flow (the leaflets' recoil) is no peak to start from.
+    closing = closing_volume(list(t[k:]), list(q[k:]), list(dt[k:]), from_start=True)
     if closing is None:
         return result
     volume, reversal, closure = closing
@@ -257,6 +265,10 @@ def report(summary, r):
     if summary["status"] != "completed":
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
                   + summary.get("error", "").split("\n")[0].strip() + " The figures below are those up to there.", ""]
+    if r["beat_end"] is not None:
+        lines += [f"One beat: the figures below are to {r['beat_end']:g} s, the next systole's onset (the LV waveform's "
+                  f"period); from there to {END:g} s the LV's contraction bulges the closed leaflets toward the aorta and "
+                  "opens them again (the plot shows the whole run).", ""]
     lines += [
              f"![pressures, flows and leaflet displacement]({DOC}.png)", "",
              "| quantity | value |", "|---|---|"]
@@ -277,12 +289,16 @@ def report(summary, r):
     else:
         row("closing volume", "no end of the ejection, reversal and closure in the run")
     if "leak_after" in r:
-        row(f"leak after the closure, {r['after_from']:.2f}-{END:g} s (ml)", f"{r['leak_after']:.3f}")
+        row(f"leak after the closure, {r['after_from']:.2f}-{r['end']:g} s (ml)", f"{r['leak_after']:.3f}")
         row(f"leak rate, the last {LAST_WINDOWS} windows (ml/s)", f"{r['end_leak_rate']:.2f}")
-        extrapolated = r["end_leak_rate"] * (CLOSED_UNTIL - END)
-        row(f"regurgitant volume: closing + leak to {END:g} s + the end rate to {CLOSED_UNTIL} s (ml)",
-            f"{r['closing']:.3f} + {r['leak_after']:.3f} + {extrapolated:.3f} = **{r['closing'] + r['leak_after'] + extrapolated:.2f}**")
-    row("aortic pressure at the end (mmHg)", f"{r['end_aortic']:.1f}")
+        if r["beat_end"] is not None:
+            row(f"regurgitant volume: closing + leak to the next systole's onset, {r['beat_end']:g} s (ml)",
+                f"{r['closing']:.3f} + {r['leak_after']:.3f} = **{r['closing'] + r['leak_after']:.2f}**")
+        else:
+            extrapolated = r["end_leak_rate"] * (CLOSED_UNTIL - END)
+            row(f"regurgitant volume: closing + leak to {END:g} s + the end rate to {CLOSED_UNTIL} s (ml)",
+                f"{r['closing']:.3f} + {r['leak_after']:.3f} + {extrapolated:.3f} = **{r['closing'] + r['leak_after'] + extrapolated:.2f}**")
+    row(f"aortic pressure at the end{' of the beat' if r['beat_end'] is not None else ''} (mmHg)", f"{r['end_aortic']:.1f}")
     row("largest leaflet displacement (cm) / node speed (cm/s)", f"{r['displacement']:.3f} / {r['leaflet_speed']:.0f}")
     row("largest wall displacement (cm)", f"{r['wall_displacement']:.3f}")
     row("the wall's fastest node: over the run / at the end (cm/s; it rings at the tether's frequency if it grows, doc/coupling.md)",
@@ -332,7 +348,8 @@ def main():
                      f"see {WORK / name}.log")
         rows = list(csv.DictReader(open(series)))
     density = float(re.search(r"set Density *= *(\S+)", text).group(1))
-    lines = report(summary, analyse(rows, WORK / name, density))
+    cycle = float(re.search(r"set Cycle duration *= *(\S+)", text).group(1))
+    lines = report(summary, analyse(rows, WORK / name, density, cycle))
     subprocess.run([str(study.ROOT / "scripts" / "plot-hemodynamics"), str(WORK / name),
                     str(study.ROOT / "doc" / f"{DOC}.png")], check=True)
     write_keeping_notes(study.ROOT / "doc" / f"{DOC}.md", lines)

@@ -24,7 +24,7 @@ Driessen fresh set with its fibres along x, prestretched by 0.3 and 0.6, run at 
 estimate valsalva makes at that prestretch (c the equivalent stretch modulus), to check that
 the re-estimated limit is safe where the at-rest one is not. Writes doc/explicit-step-limit.md.
 
-    bench/explicit_step_limit.py [--reuse] [--position-update BDF2]
+    bench/explicit_step_limit.py [--reuse] [--position-update BDF2 | --kernels]
                                              (from the repository root, after scripts/setup;
                                               two runs at a time, about 10 minutes)
 
@@ -32,6 +32,10 @@ the re-estimated limit is safe where the at-rest one is not. Writes doc/explicit
 cases) with the parts moved by BDF2 positions (Coupling/Position update) beside the midpoint rule,
 in the same invocation, at f up to 16: does the law, fitted to midpoint runs, hold for BDF2?
 Writes doc/explicit-step-limit-bdf2.md.
+--kernels: instead, the ring of h = 1/32 with IB_3, IB_4 and IB_6 at Gauss points and IB_3 and IB_6
+at its nodes (`Coupling points = nodes`, the 3D leaflets'), and of h = 1/16 with IB_6, by both
+position updates at f up to 32: does the law, fitted to the wall's IB_3 at Gauss points, hold for
+the leaflets' coupling? Writes doc/explicit-step-limit-kernels.md.
 """
 import csv
 import json
@@ -44,7 +48,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 from study_tools import check_options, executable, option_value  # noqa: E402 (bench/ is on the path: the script's folder)
 if __name__ == "__main__":
-    check_options(__doc__, flags=("--reuse",), values={"--position-update": ("BDF2",)})
+    check_options(__doc__, flags=("--reuse", "--kernels"), values={"--position-update": ("BDF2",)})
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_explicit_step_limit"
 RHO = 1.0
@@ -103,7 +107,8 @@ DRIESSEN_X_FIBRES = """    set Material ids = 0
 """
 
 
-def scene(tag, refinements, material, thickness, mu, dt, prestretch=0.04, steps=STEPS, position_update="midpoint"):
+def scene(tag, refinements, material, thickness, mu, dt, prestretch=0.04, steps=STEPS, position_update="midpoint",
+          kernel="IB_3", points="quadrature"):
     # A radial prestretch and two plane waves of 1e-4 cm across the grid-scale wavelengths.
     displacement = (f"{prestretch:g}*(x-0.5) + 1e-4*sin(101*x+37*y); "
                     f"{prestretch:g}*(y-0.5) + 1e-4*sin(173*x-211*y)")
@@ -151,8 +156,8 @@ end
 subsection Coupling
   set Max displacement per step = 0.5
 {"  set Position update = " + position_update + chr(10) if position_update != "midpoint" else ""}  subsection Part ring
-    set Kernel = IB_3
-  end
+    set Kernel = {kernel}
+{"    set Coupling points = " + points + chr(10) if points != "quadrature" else ""}  end
 end
 """
 
@@ -185,16 +190,18 @@ def verdict(row, summary, energies):
 
 
 def run(job):
-    """One neo-Hookean ring run: job = (case, factor) or (case, factor, position update)."""
+    """One neo-Hookean ring run: job = (case, factor), (case, factor, position update) or
+    (case, factor, position update, kernel, coupling points)."""
     (refinements, c_kpa, thickness, mu), factor, *rest = job
-    update = rest[0] if rest else "midpoint"
+    update, kernel, points = (list(rest) + ["midpoint", "IB_3", "quadrature"][len(rest):])[:3]
     h = spacing(refinements)
     dt = factor * predicted_limit(h, c_kpa, thickness)
-    tag = f"r{refinements}_c{c_kpa:g}_t{thickness:g}_mu{mu:g}_f{factor:g}" + ("" if update == "midpoint" else f"_{update}")
+    tag = (f"r{refinements}_c{c_kpa:g}_t{thickness:g}_mu{mu:g}_f{factor:g}" + ("" if update == "midpoint" else f"_{update}")
+           + ("" if kernel == "IB_3" else f"_{kernel}") + ("" if points == "quadrature" else f"_{points}"))
     summary, energies, _ = run_ring(tag, scene(tag, refinements, neo_hookean(c_kpa), thickness, mu, dt,
-                                               position_update=update))
-    row = dict(case=job[0], update=update, h=h, c=c_kpa, t=thickness, mu=mu, factor=factor, dt=dt,
-               limit=predicted_limit(h, c_kpa, thickness))
+                                               position_update=update, kernel=kernel, points=points))
+    row = dict(case=job[0], update=update, kernel=kernel, points=points, h=h, c=c_kpa, t=thickness, mu=mu,
+               factor=factor, dt=dt, limit=predicted_limit(h, c_kpa, thickness))
     return verdict(row, summary, energies)
 
 
@@ -236,6 +243,51 @@ def main_position_update():
                      f"{r['factor']:g} | {r['dt']:.3g} | {r['steps']} | {r['growth']:.3g} | "
                      f"{'stable' if r['stable'] else 'unstable: ' + r['why']} | {r['wall']:.0f} |")
     (ROOT / "doc" / "explicit-step-limit-bdf2.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+# --kernels: the ring of h = 1/32 (and 1/16 for the leaflets' IB_6) with the kernels and coupling points
+# the scenes use: (kernel, coupling points); the wall's IB_3 at Gauss points first, the leaflets'
+# IB_6 at nodes last.
+KERNEL_VARIANTS = [("IB_3", "quadrature"), ("IB_4", "quadrature"), ("IB_6", "quadrature"), ("IB_3", "nodes"),
+                   ("IB_6", "nodes")]
+KERNEL_CASES = [(4, 0.3, 0.01, 0.01), (3, 0.3, 0.01, 0.01)]
+KERNEL_FACTORS = POSITION_FACTORS + [22.6, 32.0]
+
+
+def main_kernels():
+    """The inviscid ring with each kernel and coupling points, both position updates:
+    doc/explicit-step-limit-kernels.md."""
+    WORK.mkdir(parents=True, exist_ok=True)
+    variants = [(case, kernel, points) for case in KERNEL_CASES for kernel, points in KERNEL_VARIANTS
+                if case == KERNEL_CASES[0] or kernel == "IB_6"]
+    jobs = [(case, f, update, kernel, points) for case, kernel, points in variants
+            for update in POSITION_UPDATES for f in KERNEL_FACTORS]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        rows = list(pool.map(run, jobs))
+    lines = ["# The explicit coupling's step limit for a thin wall: kernels and coupling points", "",
+             "`bench/explicit_step_limit.py --kernels` (two runs at a time, " + ("--reuse: unchanged runs read from an "
+             "earlier invocation, " if "--reuse" in sys.argv else "") + f"the runs' wall times {sum(r['wall'] for r in rows):.0f} s "
+             "in all; machine of doc/performance.md). The thin neo-Hookean ring of "
+             "[explicit-step-limit.md](explicit-step-limit.md) (c 0.3 kPa, t 0.01 cm, mu 1 cP), "
+             f"{STEPS} steps at dt = f dt_max with dt_max = {LAW_CONSTANT} sqrt(rho h^3 / (c t)), the law fitted to the wall's "
+             "IB_3 at Gauss points, here with the other kernels and with the ring coupled at its nodes (`Coupling points = "
+             "nodes`, the 3D leaflets' IB_6 at nodes), by both position updates. Unstable: the total energy rises above "
+             f"{ENERGY_GROWTH} times its initial value or the run stops.", "",
+             "| h | kernel | coupling points | midpoint: largest stable f | midpoint: smallest unstable f | "
+             "BDF2: largest stable f | BDF2: smallest unstable f |", "|---|---|---|---|---|---|---|"]
+    for case, kernel, points in variants:
+        brackets = [bracket([r for r in rows if r["case"] == case and r["kernel"] == kernel and r["points"] == points
+                             and r["update"] == u]) for u in POSITION_UPDATES]
+        lines.append(f"| 1/{round(1 / spacing(case[0]))} | {kernel} | {points} | "
+                     + " | ".join(f"{lo} | {hi}" for lo, hi in brackets) + " |")
+    lines += ["", "Every run:", "", "| h | kernel | coupling points | position update | f | dt (s) | steps run | "
+              "max energy / initial | verdict | wall time (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| 1/{round(1 / r['h'])} | {r['kernel']} | {r['points']} | {r['update']} | {r['factor']:g} | "
+                     f"{r['dt']:.3g} | {r['steps']} | {r['growth']:.3g} | "
+                     f"{'stable' if r['stable'] else 'unstable: ' + r['why']} | {r['wall']:.0f} |")
+    (ROOT / "doc" / "explicit-step-limit-kernels.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
@@ -337,4 +389,9 @@ def main():
 
 
 if __name__ == "__main__":
-    main_position_update() if option_value("--position-update", ("BDF2",)) else main()
+    if "--kernels" in sys.argv:
+        main_kernels()
+    elif option_value("--position-update", ("BDF2",)):
+        main_position_update()
+    else:
+        main()

@@ -141,16 +141,16 @@ def flow_volumes(t, q):
     return forward, backward
 
 
-def closing_volume(t, q, dt):
+def closing_volume(t, q, dt, from_start=False):
     """The closing volume of one cycle's outlet flow q at times t with steps dt: the backflow from
-    the end of forward flow (the first change of q from forward to backward after its peak) to
-    the valve's closure, the first time after that when the backflow has fallen below a fifth of
-    its peak (ISO 5840 splits the regurgitant volume so, into closing and leakage volume).
-    Returns (volume, time of reversal, time of closure), or None when the cycle has no forward
-    flow, no reversal or no closure."""
+    the end of forward flow (the first change of q from forward to backward after its peak, or
+    with from_start after q's first value, forward) to the valve's closure, the first time after
+    that when the backflow has fallen below a fifth of its peak (ISO 5840 splits the regurgitant
+    volume so, into closing and leakage volume). Returns (volume, time of reversal, time of
+    closure), or None when the cycle has no forward flow, no reversal or no closure."""
     if not q or max(q) <= 0:
         return None
-    top = q.index(max(q))
+    top = 0 if from_start else q.index(max(q))
     reversal = next((i for i in range(top + 1, len(q)) if q[i - 1] > 0 >= q[i]), None)
     if reversal is None:
         return None

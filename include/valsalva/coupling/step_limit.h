@@ -26,6 +26,9 @@
  * doc/explicit-step-limit-bdf2.md) every case was stable at 4 times the midpoint law's dt_max
  * and unstable at 5.6, at three grids, two moduli and two thicknesses; the BDF2 constant is
  * 0.55 x 5.6 = 3.1, with the same safe fraction (0.7 x 3.1 = 2.2 = 0.55 x 4, the largest stable).
+ * One constant for every kernel and coupling point: IB_4 and IB_6 lift the ring's limit by only
+ * 1.2-1.4 times, nodes not at all (bench/explicit_step_limit.py --kernels), so the law is on
+ * the safe side for them.
  */
 #include <string>
 
