@@ -10,7 +10,10 @@ leak -L (L < B / 5) to the end E. Expected, analytically:
 - closing volume B tau / pi (1 + sqrt(1 - 0.2^2)), the integral of the closing flow up to there
   (closing_volume sums each step's flow times its step and detects the closure at a sample: its
   error is bounded by one step's flow at the peak, B dt);
-- no closing volume for a flow with no forward part or no reversal.
+- no closing volume for a flow with no forward part or no reversal;
+- from_start (bench/demo_3d_beat.py: the series from just before the reversal): the same closing
+  volume when a later forward bump (the leaflets' diastolic recoil, 1.3 ml/s in the 3D beat)
+  exceeds the flow at the series' start, where taking the series' peak would start there.
 Each at three steps, within the rule's error of the closed forms (tolerances in the checks below),
 and the forward volume's error falling at the trapezoidal rule's second order."""
 import math
@@ -50,6 +53,21 @@ for steps in (2000, 4000, 8000):
     check(f"closing volume, dt {dt:g}", volume, closing_exact, B * dt)
     errors.append(abs(forward - forward_exact))
 check("forward volume's convergence rate", math.log2(errors[0] / errors[2]) / 2, 2, 0.3)
+
+# From the last forward sample before the reversal, with a forward bump of C > that sample later on
+# (C sin over [E - 0.1, E]): from_start closes at the same place; the series' peak is the bump.
+C = 2.0
+dt = E / 4000
+t = [k * dt for k in range(4001)]
+q = [flow(x) + (C * math.sin(math.pi * (x - E + 0.1) / 0.1) + L if x > E - 0.1 else 0) for x in t]
+start = max(k for k in range(len(t)) if t[k] < T and q[k] > 0 and q[k] < C)
+tail = (t[start:], q[start:], [dt] * (len(t) - start))
+volume, reversal, closure = closing_volume(*tail, from_start=True)
+check("from_start: reversal", reversal, T, 1.01 * dt)
+check("from_start: closing volume", volume, closing_exact, B * dt)
+peak_start = closing_volume(*tail)
+verdict(f"without from_start the bump is taken for the peak: {peak_start}",
+        peak_start is None or peak_start[1] > E - 0.1)
 
 # Nothing to close: no forward flow at all, or forward flow that never reverses.
 t = [k * 1e-3 for k in range(101)]
