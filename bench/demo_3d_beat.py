@@ -28,7 +28,7 @@ refined with the grid (bench/demo_3d_accuracy.py --leaflets-with-grid).
 --end T: the run's end (0.42 s if not given; the LV pressure falls below the aortic near 0.30 s). A run
 past the next systole's onset (0.8 s, the waveform's period) is analysed as one beat to there.
 --dt DT: the step (if not given, study_tools.LOADED_LEAFLET_STEPS: 1e-4, 6.25e-5 and 4e-5 s at
-n = 8, 12 and 16, below the loaded leaflets' step limit). --grad-div G: Fluid/Grad-div
+n = 8, 12 and 16, below the loaded leaflets' step limit; 10 ms must be a whole number of steps). --grad-div G: Fluid/Grad-div
 stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' delta kernel instead
 of the scene's IB_6. --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3
 times the cost per step) instead of their nodes (the scene). --leaflet-opening A: the leaflets meshed
@@ -89,6 +89,9 @@ if not 0 <= OPENING <= 0.8:
     sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
              "Leaflets/Free edge opening; 0 or none: meshed closed)")
 WINDOW = 0.01  # s: the fields' output interval, and the leak's windows
+if abs(WINDOW / DT - round(WINDOW / DT)) > 1e-6 * WINDOW / DT:
+    sys.exit(f"bench/demo_3d_beat.py --dt {DT:g}: the fields are written every {WINDOW * 1000:g} ms, which must be a "
+             f"whole number of steps (e.g. --dt {WINDOW / (int(WINDOW / DT) + 1):g} or {WINDOW / max(1, int(WINDOW / DT)):g})")
 LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 

@@ -200,10 +200,11 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 # slowed but not stopped by a smaller dt), Grad-div stabilization = 100 held it there
 # (doc/performance.md, "A growth the law does not explain").
 # These limits are the midpoint rule's. The scene moves its parts by BDF2 positions (Coupling,
-# below), for which the thin rings' limit is 5.6 times higher (doc/explicit-step-limit-bdf2.md;
-# the log's estimate then uses 3.1 instead of 0.55), and on the demo's n = 12 grid the beat ran
-# with BDF2 at twice the midpoint runs' step with the same flow to 0.3 ml/s (doc/performance.md,
-# "With BDF2 in 3D"). So Time step = 5e-5 (16000 steps per cycle, half the cost below) is likely
+# below), for which the demo's wall at n = 8 was stable at 3.0 times the midpoint law's step and
+# unstable at 3.6 (the thin 2D rings: 4 and 5.6; the log's estimate then uses 2.0 instead of
+# 0.55), and on the demo's n = 12 grid a whole beat ran with BDF2 at twice the midpoint runs'
+# step with the same volumes to 0.1 % (doc/performance.md, "With BDF2 in 3D"). So Time step =
+# 5e-5 (16000 steps per cycle, half the cost below; 1.3 times the wall's midpoint law) is likely
 # stable here; the paper's dt is kept until a run at this grid shows it.
 # Expected cost (doc/performance.md, "The aortic root scenes"): 32000 steps per cycle, estimated
 # from short runs at about 1100 core-hours and 17 hours per cycle on 64 ranks (the fluid solve

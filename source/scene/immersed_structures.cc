@@ -54,8 +54,8 @@ namespace valsalva
                       "(forces at chi^n + dt U^n, positions by the fluid's own BDF2 from the new velocity). "
                       "With the fluid's BDF2 the midpoint rule grows an undamped oscillation by (omega dt)^2 / 4 "
                       "per step (a tethered wall rings at its tether's frequency sqrt(kappa / rho)); BDF2 damps "
-                      "it, and a thin wall's explicit step limit is about 5.6 times the midpoint rule's "
-                      "(doc/explicit-step-limit-bdf2.md). Both are second order (doc/coupling.md).");
+                      "it, and a thin wall's explicit step limit is 3.6 times the midpoint rule's in the 3D demo "
+                      "(5.6 on thin 2D rings; doc/performance.md). Both are second order (doc/coupling.md).");
     for (const auto &name : part_names)
       {
         prm.enter_subsection("Part " + name);

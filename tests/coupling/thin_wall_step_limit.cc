@@ -13,11 +13,12 @@
 //    prediction, which bench/explicit_step_limit.py brackets at three grids);
 //  - with mu = 0.2 P (nu dt_max / h^2 = 0.11, where the bench found every run up to 8 dt_max
 //    stable) the dry run says the limit is not estimated, and does not warn at 2 dt_max.
-// With Coupling/Position update = BDF2 the law's constant is 3.1, not 0.55 (step_limit.h): the
-// bench's BDF2 rings (doc/explicit-step-limit-bdf2.md) were stable at 4 dt_max and unstable at 5.6,
-// in all five cases. Expected: at 2 dt_max the dry run does not warn (2 is 0.35 of the BDF2
-// estimate) and the ring's energy stays within 1.1 of its initial value over the 300 steps;
-// at 8 dt_max (1.4 times the BDF2 estimate) the dry run warns, and the run grows or stops.
+// With Coupling/Position update = BDF2 the law's constant is 2.0, not 0.55 (step_limit.h: fitted
+// to the 3D demo's wall, unstable at 3.6 dt_max; the bench's BDF2 rings,
+// doc/explicit-step-limit-bdf2.md, were stable at 4 dt_max and unstable at 5.6 in all five cases).
+// Expected: at 2 dt_max the dry run does not warn (2 is 0.55 of the BDF2 estimate) and the ring's
+// energy stays within 1.1 of its initial value over the 300 steps (the rings' bracket); at
+// 8 dt_max (2.2 times the BDF2 estimate) the dry run warns, and the run grows or stops.
 #include "coupled_rings.h"
 
 #include <cmath>
@@ -100,7 +101,7 @@ int main(int argc, char **argv)
 
   const auto bdf2_below = run_scene(thin_ring(2 * dt_max, 0.01, "BDF2"), "thin_wall.prm", {"--dry-run"});
   out() << "BDF2 positions, dry run at 2 dt_max: reports the BDF2 law: "
-        << (contains(bdf2_below.log, "3.1 sqrt(rho h^3 / (c t)) for BDF2 positions") ? "yes" : "NO")
+        << (contains(bdf2_below.log, "2 sqrt(rho h^3 / (c t)) for BDF2 positions") ? "yes" : "NO")
         << ", warns: " << (contains(bdf2_below.log, "Warning") ? "YES" : "no") << std::endl;
   const auto bdf2_above = run_scene(thin_ring(8 * dt_max, 0.01, "BDF2"), "thin_wall.prm", {"--dry-run"});
   out() << "BDF2 positions, dry run at 8 dt_max: warns: " << (contains(bdf2_above.log, "Warning: Time stepping") ? "yes" : "NO")

@@ -24,8 +24,11 @@
  * growth of the grid-scale modes outruns the fluid's damping. BDF2 positions damp them instead:
  * on the same rings (bench/explicit_step_limit.py --position-update BDF2,
  * doc/explicit-step-limit-bdf2.md) every case was stable at 4 times the midpoint law's dt_max
- * and unstable at 5.6, at three grids, two moduli and two thicknesses; the BDF2 constant is
- * 0.55 x 5.6 = 3.1, with the same safe fraction (0.7 x 3.1 = 2.2 = 0.55 x 4, the largest stable).
+ * and unstable at 5.6, at three grids, two moduli and two thicknesses. The 3D demo's wall
+ * (n = 8, bench/demo_3d_beat.py --position-update BDF2, doc/performance.md) goes unstable
+ * sooner: stable at 3.0 times the midpoint law, unstable at 3.6. As the midpoint constant, the
+ * BDF2 constant is fitted to the 3D wall: 0.55 x 3.6 = 2.0, so the 3D limit lies at 0.83-1.0 of
+ * the estimate and the warning (0.7, 2.5 times the midpoint law) comes before it.
  * One constant for every kernel and coupling point: IB_4 and IB_6 lift the ring's limit by only
  * 1.2-1.4 times, nodes not at all (bench/explicit_step_limit.py --kernels), so the law is on
  * the safe side for them.
@@ -37,7 +40,7 @@ namespace valsalva::coupling
   struct ThinWallStepLimit
   {
     static constexpr double midpoint_constant = 0.55;
-    static constexpr double bdf2_constant     = 3.1;
+    static constexpr double bdf2_constant     = 2.0;
     /// The measured limits lie between 0.7 and 1.0 of the estimate (3D demo, 2D ring): below
     /// this fraction every run was stable.
     static constexpr double safe_fraction = 0.7;
