@@ -189,18 +189,16 @@ def verdict(row, summary, energies):
     return row
 
 
-def run(job):
-    """One neo-Hookean ring run: job = (case, factor), (case, factor, position update) or
-    (case, factor, position update, kernel, coupling points)."""
-    (refinements, c_kpa, thickness, mu), factor, *rest = job
-    update, kernel, points = (list(rest) + ["midpoint", "IB_3", "quadrature"][len(rest):])[:3]
+def run(case, factor, update="midpoint", kernel="IB_3", points="quadrature"):
+    """One neo-Hookean ring run at dt = factor dt_max."""
+    refinements, c_kpa, thickness, mu = case
     h = spacing(refinements)
     dt = factor * predicted_limit(h, c_kpa, thickness)
     tag = (f"r{refinements}_c{c_kpa:g}_t{thickness:g}_mu{mu:g}_f{factor:g}" + ("" if update == "midpoint" else f"_{update}")
            + ("" if kernel == "IB_3" else f"_{kernel}") + ("" if points == "quadrature" else f"_{points}"))
     summary, energies, _ = run_ring(tag, scene(tag, refinements, neo_hookean(c_kpa), thickness, mu, dt,
                                                position_update=update, kernel=kernel, points=points))
-    row = dict(case=job[0], update=update, kernel=kernel, points=points, h=h, c=c_kpa, t=thickness, mu=mu,
+    row = dict(case=case, update=update, kernel=kernel, points=points, h=h, c=c_kpa, t=thickness, mu=mu,
                factor=factor, dt=dt, limit=predicted_limit(h, c_kpa, thickness))
     return verdict(row, summary, energies)
 
@@ -218,7 +216,7 @@ def main_position_update():
     cases = [case for case in CASES if case[3] < 0.1]
     jobs = [(case, f, update) for case in cases for update in POSITION_UPDATES for f in POSITION_FACTORS]
     with ThreadPoolExecutor(max_workers=2) as pool:
-        rows = list(pool.map(run, jobs))
+        rows = list(pool.map(lambda job: run(*job), jobs))
     wall = {u: sum(r["wall"] for r in rows if r["update"] == u) for u in POSITION_UPDATES}
     lines = ["# The explicit coupling's step limit for a thin wall: BDF2 positions", "",
              "`bench/explicit_step_limit.py --position-update BDF2` (two runs at a time, " + ("--reuse: unchanged runs "
@@ -264,7 +262,7 @@ def main_kernels():
     jobs = [(case, f, update, kernel, points) for case, kernel, points in variants
             for update in POSITION_UPDATES for f in KERNEL_FACTORS]
     with ThreadPoolExecutor(max_workers=2) as pool:
-        rows = list(pool.map(run, jobs))
+        rows = list(pool.map(lambda job: run(*job), jobs))
     lines = ["# The explicit coupling's step limit for a thin wall: kernels and coupling points", "",
              "`bench/explicit_step_limit.py --kernels` (two runs at a time, " + ("--reuse: unchanged runs read from an "
              "earlier invocation, " if "--reuse" in sys.argv else "") + f"the runs' wall times {sum(r['wall'] for r in rows):.0f} s "
@@ -324,7 +322,7 @@ def main():
     fibre_jobs = [(case, f, limits[case]) for case in FIBRE_CASES
                   for f in sorted(set(FACTORS + [round(limits[case][0] / limits[case][2], 2)]))]
     with ThreadPoolExecutor(max_workers=2) as pool:
-        rows = list(pool.map(run, jobs))
+        rows = list(pool.map(lambda job: run(*job), jobs))
         fibre_rows = list(pool.map(run_fibres, fibre_jobs))
     lines = ["# The explicit coupling's step limit for a thin wall", "",
              "`bench/explicit_step_limit.py` (two runs at a time, " + ("--reuse: unchanged runs read from an earlier "
