@@ -60,8 +60,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from study_tools import (check_options, closing_volume, earlier_part, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS, MMHG,  # noqa: E402
-                         option_value, record_total_wall_time, with_grad_div, with_leaflets_at_quadrature, with_position_update,
-                         write_keeping_notes)
+                         option_value, record_total_wall_time, whole_beats, with_grad_div, with_leaflets_at_quadrature,
+                         with_position_update, write_keeping_notes)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
@@ -177,8 +177,8 @@ def opening_windows(folder, outputs, t, gradient, backflow_volume, density, at):
     for a, b in zip(outputs[:-1], outputs[1:]):
         flow = -backflow_volume(a, b) / (b - a)
         drop = float(np.mean(gradient[(t > a + 1e-9) & (t <= b + 1e-9)]))
-        if not rows and flow <= 0:
-            continue  # not yet open
+        if not rows and (flow <= 0 or drop <= 0):
+            continue  # not yet open (a later beat can start with the diastolic recoil's forward flow)
         if drop <= 0:
             break  # the ejection has ended
         shape = leaflet_shape(folder, b)
@@ -188,18 +188,14 @@ def opening_windows(folder, outputs, t, gradient, backflow_volume, density, at):
     return rows
 
 
-def analyse(rows, folder, density, cycle):
-    # One beat: a run past the next systole's onset (the LV waveform's next period, 0.8 s) is
-    # analysed to there; after it the LV's contraction bulges the closed leaflets and opens them.
-    next_systole = cycle * np.ceil(float(rows[0]["time"]) / cycle + 1e-9)
-    beat_end = next_systole if float(rows[-1]["time"]) > next_systole + 1e-9 else None
-    if beat_end is not None:
-        rows = [r for r in rows if float(r["time"]) <= beat_end + 1e-9]
+def analyse(rows, folder, density, beat_end):
+    """One beat's figures from its rows (to beat_end, the next systole's onset, or None for a run
+    that ends before it)."""
     t, q, dt = column(rows, "time"), column(rows, "Q_in"), column(rows, "dt")
     # The pressures across the valve: the inlet's (the LV's less the source resistance's drop) and the outlet's.
     lv, aortic = column(rows, "P_in"), column(rows, "P_out")
     forward, backward = flow_volumes(list(t), list(q))
-    result = dict(beat_end=beat_end, end=t[-1], forward=forward, backward=backward, peak_flow=q.max(), t_peak_flow=t[q.argmax()],
+    result = dict(beat_end=beat_end, start=t[0], start_aortic=aortic[0], end=t[-1], forward=forward, backward=backward, peak_flow=q.max(), t_peak_flow=t[q.argmax()],
                   peak_speed=column(rows, "max_velocity").max(), peak_lv=column(rows, "P_LV").max(), peak_inlet=lv.max(), peak_aortic=aortic.max(),
                   end_aortic=aortic[-1], opens=first_time(t, lv >= aortic),
                   displacement=largest(rows, "leaflet-", "max_displacement"),
@@ -246,7 +242,9 @@ def analyse(rows, folder, density, cycle):
     return result
 
 
-def report(summary, r):
+def report(summary, beats):
+    """The report's lines: the run, then a table of each beat's figures (one column per whole beat)
+    and per beat its opening's and closure's 10 ms windows."""
     points = "nodes" if LEAFLET_POINTS == "nodes" else "Gauss points (Point density 2)"
     options = [a for a in sys.argv[1:] if a != "--reuse"]  # --reuse reads the same run's figures again
     lines = ["# The 3D valve through systole and its closure", "",
@@ -268,65 +266,81 @@ def report(summary, r):
     if summary["status"] != "completed":
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
                   + summary.get("error", "").split("\n")[0].strip() + " The figures below are those up to there.", ""]
-    if r["beat_end"] is not None:
-        lines += [f"One beat: the figures below are to {r['beat_end']:g} s, the next systole's onset (the LV waveform's "
-                  f"period); from there to {END:g} s the LV's contraction bulges the closed leaflets toward the aorta and "
-                  "opens them again (the plot shows the whole run).", ""]
-    lines += [
-             f"![pressures, flows and leaflet displacement]({DOC}.png)", "",
-             "| quantity | value |", "|---|---|"]
-    row = lambda name, value: lines.append(f"| {name} | {value} |")
-    row("valve opens (inlet pressure above the outlet's)", f"{r['opens']:.4f} s" if r["opens"] is not None else "not in the run")
-    row("forward volume (ml)", f"{r['forward']:.2f}")
-    row("peak flow (ml/s)", f"{r['peak_flow']:.1f} at {r['t_peak_flow']:.3f} s")
-    row("peak speed (cm/s)", f"{r['peak_speed']:.0f}")
-    row("peak pressure: LV / inlet / outlet (aortic) (mmHg)", f"{r['peak_lv']:.1f} / {r['peak_inlet']:.1f} / {r['peak_aortic']:.1f}")
-    row("ejection ends (outlet pressure above the inlet's)", f"{r['ejection_end']:.4f} s" if r["ejection_end"] is not None else "not in the run")
-    if "closing" in r:
-        row("flow reverses, valve closed (backflow under a fifth of its peak)", f"{r['reversal']:.4f} s, {r['closure']:.4f} s")
-        row("closing volume (ml)", f"{r['closing']:.3f}")
-        if "closing_sweep" in r:
-            s = r["closing_sweep"]
-            row(f"of it, between the leaflets' outputs at {s['t0']:.2f} and {s['t1']:.2f} s: backflow / the leaflets' own sweep (ml)",
-                f"{s['backflow']:.3f} / {s['leaflets']:.3f}")
+    whole = beats[0]["beat_end"] is not None
+    if whole:
+        ends = ", ".join(f"{r['beat_end']:g}" for r in beats)
+        lines += [("One beat: the figures below are to" if len(beats) == 1 else f"{len(beats)} beats: the figures below are per beat, to")
+                  + f" {ends} s, the next systole's onset (the LV waveform's period)"
+                  + (f"; from there to {END:g} s the LV's contraction bulges the closed leaflets toward the aorta and "
+                     "opens them again (the plot shows the whole run)." if END > beats[-1]["beat_end"] + 1e-9 else "."), ""]
+    lines += [f"![pressures, flows and leaflet displacement]({DOC}.png)", ""]
+    if len(beats) == 1:
+        lines += ["| quantity | value |", "|---|---|"]
     else:
-        row("closing volume", "no end of the ejection, reversal and closure in the run")
-    if "leak_after" in r:
-        row(f"leak after the closure, {r['after_from']:.2f}-{r['end']:g} s (ml)", f"{r['leak_after']:.3f}")
-        row(f"leak rate, the last {LAST_WINDOWS} windows (ml/s)", f"{r['end_leak_rate']:.2f}")
-        if r["beat_end"] is not None:
-            row(f"regurgitant volume: closing + leak to the next systole's onset, {r['beat_end']:g} s (ml)",
-                f"{r['closing']:.3f} + {r['leak_after']:.3f} = **{r['closing'] + r['leak_after']:.2f}**")
+        lines += ["| quantity | " + " | ".join(f"beat {k + 1}, {r['start']:g}-{r['beat_end']:g} s" for k, r in enumerate(beats)) + " |",
+                  "|---|" + "---|" * len(beats)]
+
+    def row(name, value, needs=None):
+        """A row of value(r) per beat ("" where a beat lacks the figure `needs`)."""
+        lines.append(f"| {name} | " + " | ".join(value(r) if needs is None or needs in r else "" for r in beats) + " |")
+
+    if len(beats) > 1:
+        row("aortic pressure at the beat's start (mmHg)", lambda r: f"{r['start_aortic']:.1f}")
+    row("valve opens (inlet pressure above the outlet's)", lambda r: f"{r['opens']:.4f} s" if r["opens"] is not None else "not in the run")
+    row("forward volume (ml)", lambda r: f"{r['forward']:.2f}")
+    row("peak flow (ml/s)", lambda r: f"{r['peak_flow']:.1f} at {r['t_peak_flow']:.3f} s")
+    row("peak speed (cm/s)", lambda r: f"{r['peak_speed']:.0f}")
+    row("peak pressure: LV / inlet / outlet (aortic) (mmHg)", lambda r: f"{r['peak_lv']:.1f} / {r['peak_inlet']:.1f} / {r['peak_aortic']:.1f}")
+    row("ejection ends (outlet pressure above the inlet's)",
+        lambda r: f"{r['ejection_end']:.4f} s" if r["ejection_end"] is not None else "not in the run")
+    if any("closing" in r for r in beats):
+        row("flow reverses, valve closed (backflow under a fifth of its peak)", lambda r: f"{r['reversal']:.4f} s, {r['closure']:.4f} s", "closing")
+        row("closing volume (ml)", lambda r: f"{r['closing']:.3f}", "closing")
+        row("of it, between the leaflets' outputs (s): backflow / the leaflets' own sweep (ml)",
+            lambda r: f"{r['closing_sweep']['t0']:.2f}-{r['closing_sweep']['t1']:.2f}: "
+                      f"{r['closing_sweep']['backflow']:.3f} / {r['closing_sweep']['leaflets']:.3f}", "closing_sweep")
+    else:
+        row("closing volume", lambda r: "no end of the ejection, reversal and closure in the run")
+    if any("leak_after" in r for r in beats):
+        row("leak after the closure (s: ml)", lambda r: f"{r['after_from']:.2f}-{r['end']:g}: {r['leak_after']:.3f}", "leak_after")
+        row(f"leak rate, the last {LAST_WINDOWS} windows (ml/s)", lambda r: f"{r['end_leak_rate']:.2f}", "leak_after")
+        if whole:
+            row("regurgitant volume: closing + leak to the next systole's onset (ml)",
+                lambda r: f"{r['closing']:.3f} + {r['leak_after']:.3f} = **{r['closing'] + r['leak_after']:.2f}**", "leak_after")
         else:
-            extrapolated = r["end_leak_rate"] * (CLOSED_UNTIL - END)
+            extrapolated = lambda r: r["end_leak_rate"] * (CLOSED_UNTIL - END)
             row(f"regurgitant volume: closing + leak to {END:g} s + the end rate to {CLOSED_UNTIL} s (ml)",
-                f"{r['closing']:.3f} + {r['leak_after']:.3f} + {extrapolated:.3f} = **{r['closing'] + r['leak_after'] + extrapolated:.2f}**")
-    row(f"aortic pressure at the end{' of the beat' if r['beat_end'] is not None else ''} (mmHg)", f"{r['end_aortic']:.1f}")
-    row("largest leaflet displacement (cm) / node speed (cm/s)", f"{r['displacement']:.3f} / {r['leaflet_speed']:.0f}")
-    row("largest wall displacement (cm)", f"{r['wall_displacement']:.3f}")
-    row("the wall's fastest node: over the run / at the end (cm/s; it rings at the tether's frequency if it grows, doc/coupling.md)",
-        f"{r['wall_speed']:.0f} / {r['wall_speed_end']:.0f}")
-    row("largest elastic energy, a leaflet / the wall (erg)", f"{r['leaflet_energy']:.0f} / {r['wall_energy']:.0f}")
-    row("the leaflets' step limit: lowest (s), steps with dt above it", f"{r['step_limit']:.2g}, {100 * r['below_dt']:.0f} %")
-    if r.get("opening"):
-        lines += ["", f"The opening, {WINDOW * 1000:.0f} ms windows from the first forward flow while the inlet's pressure is above the outlet's: the mean flow and pressure drop "
-                  "from inlet to outlet, the effective orifice area they give, Q / sqrt(2 dp / rho) (Bernoulli's steady jet, "
-                  "the clinical measure; the flow's acceleration makes it read low early on), and at the window's end the "
-                  "disc about the axis that no leaflet covers (the leaflets' smallest distance from the axis; at rest "
-                  f"{r['rest_free_radius']:.2f} cm; no area where the flow is backward), the leaflets' highest point (z; at rest "
-                  f"{r['rest_top']:.2f} cm), the 99th percentile of their fibre stretch, their largest von Mises stress, the wall's elastic energy and the fluid's largest speed.", "",
-                  "| window (s) | flow (ml/s) | pressure drop (mmHg) | effective orifice area (cm^2) | free radius (cm) | free disc (cm^2) "
-                  "| highest point (cm) | fibre stretch, 99th percentile | largest von Mises (kPa) | wall energy (erg) | largest speed (cm/s) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|"]
-        lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['flow']:.1f} | {w['drop']:.1f} | "
-                  + (f"{w['area']:.2f}" if w["area"] is not None else "") + f" | {w['free_radius']:.2f} | {w['disc']:.2f} | {w['top']:.2f} | {w['stretch']:.3f} | {w['von_mises']:.0f} | {w['wall_energy']:.0f} | {w['speed']:.0f} |"
-                  for w in r["opening"]]
-    if r.get("windows"):
-        lines += ["", f"{WINDOW * 1000:.0f} ms windows from the one holding the flow's reversal (ml/s): the inlet's backflow, "
-                  "the leaflets' own share of it (+ when they sweep or bulge toward the LV: the change of the volume below "
-                  "their LV-facing faces; rough: the estimate of bench/demo_3d_sealing.py before) and the leak, the backflow "
-                  "less the share by the faces. Before the closure the \"leak\" holds the closing flow between the leaflets.", ""]
-        lines += window_table(r["windows"])
+                lambda r: f"{r['closing']:.3f} + {r['leak_after']:.3f} + {extrapolated(r):.3f} = "
+                          f"**{r['closing'] + r['leak_after'] + extrapolated(r):.2f}**", "leak_after")
+    row(f"aortic pressure at the end{' of the beat' if whole else ''} (mmHg)", lambda r: f"{r['end_aortic']:.1f}")
+    row("largest leaflet displacement (cm) / node speed (cm/s)", lambda r: f"{r['displacement']:.3f} / {r['leaflet_speed']:.0f}")
+    row("largest wall displacement (cm)", lambda r: f"{r['wall_displacement']:.3f}")
+    row("the wall's fastest node: over the beat / at its end (cm/s; it rings at the tether's frequency if it grows, doc/coupling.md)",
+        lambda r: f"{r['wall_speed']:.0f} / {r['wall_speed_end']:.0f}")
+    row("largest elastic energy, a leaflet / the wall (erg)", lambda r: f"{r['leaflet_energy']:.0f} / {r['wall_energy']:.0f}")
+    row("the leaflets' step limit: lowest (s), steps with dt above it", lambda r: f"{r['step_limit']:.2g}, {100 * r['below_dt']:.0f} %")
+    for k, r in enumerate(beats):
+        title = f" (beat {k + 1})" if len(beats) > 1 else ""
+        start = "at rest" if k == 0 else "at the beat's start"
+        if r.get("opening"):
+            lines += ["", f"The opening{title}, {WINDOW * 1000:.0f} ms windows from the first forward flow while the inlet's pressure is above the outlet's: the mean flow and pressure drop "
+                      "from inlet to outlet, the effective orifice area they give, Q / sqrt(2 dp / rho) (Bernoulli's steady jet, "
+                      "the clinical measure; the flow's acceleration makes it read low early on), and at the window's end the "
+                      f"disc about the axis that no leaflet covers (the leaflets' smallest distance from the axis; {start} "
+                      f"{r['rest_free_radius']:.2f} cm; no area where the flow is backward), the leaflets' highest point (z; {start} "
+                      f"{r['rest_top']:.2f} cm), the 99th percentile of their fibre stretch, their largest von Mises stress, the wall's elastic energy and the fluid's largest speed.", "",
+                      "| window (s) | flow (ml/s) | pressure drop (mmHg) | effective orifice area (cm^2) | free radius (cm) | free disc (cm^2) "
+                      "| highest point (cm) | fibre stretch, 99th percentile | largest von Mises (kPa) | wall energy (erg) | largest speed (cm/s) |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|"]
+            lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['flow']:.1f} | {w['drop']:.1f} | "
+                      + (f"{w['area']:.2f}" if w["area"] is not None else "") + f" | {w['free_radius']:.2f} | {w['disc']:.2f} | {w['top']:.2f} | {w['stretch']:.3f} | {w['von_mises']:.0f} | {w['wall_energy']:.0f} | {w['speed']:.0f} |"
+                      for w in r["opening"]]
+        if r.get("windows"):
+            lines += ["", f"{WINDOW * 1000:.0f} ms windows{title} from the one holding the flow's reversal (ml/s): the inlet's backflow, "
+                      "the leaflets' own share of it (+ when they sweep or bulge toward the LV: the change of the volume below "
+                      "their LV-facing faces; rough: the estimate of bench/demo_3d_sealing.py before) and the leak, the backflow "
+                      "less the share by the faces. Before the closure the \"leak\" holds the closing flow between the leaflets.", ""]
+            lines += window_table(r["windows"])
     lines.append("")
     return lines
 
@@ -352,7 +366,12 @@ def main():
         rows = list(csv.DictReader(open(series)))
     density = float(re.search(r"set Density *= *(\S+)", text).group(1))
     cycle = float(re.search(r"set Cycle duration *= *(\S+)", text).group(1))
-    lines = report(summary, analyse(rows, WORK / name, density, cycle))
+    # Whole beats, each from one systole's onset (the LV waveform's period) to the next: after the
+    # last onset the LV's contraction bulges the closed leaflets and opens them, a beat not whole.
+    times = [float(r["time"]) for r in rows]
+    beats = [analyse([r for r, time in zip(rows, times) if start - 1e-9 <= time <= (end if end is not None else np.inf) + 1e-9],
+                     WORK / name, density, end) for start, end in whole_beats(times[0], times[-1], cycle)]
+    lines = report(summary, beats)
     subprocess.run([str(study.ROOT / "scripts" / "plot-hemodynamics"), str(WORK / name),
                     str(study.ROOT / "doc" / f"{DOC}.png")], check=True)
     write_keeping_notes(study.ROOT / "doc" / f"{DOC}.md", lines)

@@ -2,6 +2,7 @@
 its excluded region or with another grad-div, flow volumes, the closing volume, a report that keeps its notes, the error-against-time plot,
 and the check of a bench's command line."""
 import json
+import math
 import os
 import re
 import shutil
@@ -161,6 +162,17 @@ def closing_volume(t, q, dt, from_start=False):
             volume = sum(max(0.0, -q[j]) * dt[j] for j in range(reversal, i))
             return volume, t[reversal], t[i]
     return None
+
+
+def whole_beats(start, end, cycle):
+    """The whole beats of a run from start to end under a waveform of period cycle: the first from
+    start to the next systole's onset (the next multiple of cycle), then each period [k cycle,
+    (k + 1) cycle] that the run reaches the end of. A run that reaches no onset is one part beat,
+    (start, None); the part after the last onset reached is left out."""
+    onsets = [cycle * k for k in range(int(math.floor(start / cycle + 1e-9)) + 1, int(math.floor(end / cycle + 1e-9)) + 1)]
+    if not onsets:
+        return [(start, None)]
+    return list(zip([start] + onsets[:-1], onsets))
 
 
 def earlier_part(bench, extend_from, earlier_work, work, name, rerun):

@@ -13,7 +13,10 @@ leak -L (L < B / 5) to the end E. Expected, analytically:
 - no closing volume for a flow with no forward part or no reversal;
 - from_start (bench/demo_3d_beat.py: the series from just before the reversal): the same closing
   volume when a later forward bump (the leaflets' diastolic recoil, 1.3 ml/s in the 3D beat)
-  exceeds the flow at the series' start, where taking the series' peak would start there.
+  exceeds the flow at the series' start, where taking the series' peak would start there;
+- whole_beats: a run's whole beats under a waveform of period 0.8 s (the LV waveform's), by the
+  definition of a beat as the time from one systole's onset to the next's: from the start to the
+  first onset and then whole periods, a run that reaches no onset as one part beat.
 Each at three steps, within the rule's error of the closed forms (tolerances in the checks below),
 and the forward volume's error falling at the trapezoidal rule's second order."""
 import math
@@ -21,7 +24,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
-from study_tools import closing_volume, flow_volumes  # noqa: E402
+from study_tools import closing_volume, flow_volumes, whole_beats  # noqa: E402
 from checks import check, exit_status, verdict  # noqa: E402
 
 A, T, B, TAU, L, E = 400.0, 0.3, 150.0, 0.02, 3.0, 0.5  # ml/s and s: the size of the 3D demo's beat
@@ -74,4 +77,12 @@ t = [k * 1e-3 for k in range(101)]
 for name, q in (("no forward flow", [-1.0] * len(t)), ("no reversal", [math.sin(math.pi * x) + 0.1 for x in t])):
     result = closing_volume(t, q, [1e-3] * len(t))
     verdict(f"{name} -> {result}", result is None)
+
+# Whole beats of runs from 0.05 s (the demo's start) and from mid-beat, period 0.8 s.
+for start, end, expected in ((0.05, 0.42, [(0.05, None)]), (0.05, 0.85, [(0.05, 0.8)]), (0.05, 1.6, [(0.05, 0.8), (0.8, 1.6)]),
+                             (0.05, 1.65, [(0.05, 0.8), (0.8, 1.6)]), (0.85, 1.65, [(0.85, 1.6)]), (0.8, 1.7, [(0.8, 1.6)])):
+    beats = whole_beats(start, end, 0.8)
+    same = len(beats) == len(expected) and all(abs(a - x) < 1e-9 and (b is None if y is None else abs(b - y) < 1e-9)
+                                               for (a, b), (x, y) in zip(beats, expected))
+    verdict(f"whole beats of {start:g}-{end:g} s: {beats}", same)
 exit_status()
