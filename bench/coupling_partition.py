@@ -21,12 +21,11 @@ import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-from study_tools import check_options, executable  # noqa: E402 (bench/ is on the path: the script's folder)
+from study_tools import check_options, demo_scene_as_benched, executable  # noqa: E402 (bench/ is on the path: the script's folder)
 if __name__ == "__main__":
     check_options(__doc__)
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_coupling_partition"
-SCENE = ROOT / "prm" / "aortic_root_demo.prm"
 STEPS = 20
 # Single runs on this machine vary by up to 20 %: each case runs REPEATS times, the fastest counts.
 REPEATS = 3
@@ -37,7 +36,7 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
 
 
 def run(tag, ranks, weighted):
-    text = SCENE.read_text()
+    text = demo_scene_as_benched()
     text = re.sub(r"set Output directory *=.*", f"set Output directory = {WORK / tag}", text)
     start = float(re.search(r"set Start time *= *([0-9.eE+-]+)", text).group(1))
     dt = float(re.search(r"set Time step *= *([0-9.eE+-]+)", text).group(1))

@@ -39,7 +39,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import check_options, executable, flow_volumes, KERNEL_NAMES, numbers, option_value, plot_differences_against_time  # noqa: E402
+from study_tools import check_options, demo_scene_as_benched, executable, flow_volumes, KERNEL_NAMES, numbers, option_value, plot_differences_against_time  # noqa: E402
 
 
 def grid_steps(text):
@@ -84,7 +84,7 @@ def scene(n, dt, start=None, end=END, work=WORK, leaflets_with_grid=LEAFLETS_WIT
           opening=0, grading=None):
     """The demo's scene on n x n x 2n cells with step dt, from start (the demo's if None) to end,
     its output in work/<tag>; leaflets_with_grid takes the leaflets of leaflet_model(n, opening, grading)."""
-    text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
+    text = demo_scene_as_benched()
     text = text.replace("set Generator arguments = 8, 8, 16 :", f"set Generator arguments = {n}, {n}, {2 * n} :")
     if start is not None:
         text = re.sub(r"set Start time *=.*", f"set Start time = {start}", text)

@@ -26,7 +26,8 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
 refined with the grid (bench/demo_3d_accuracy.py --leaflets-with-grid).
 --end T: the run's end (0.42 s if not given; the LV pressure falls below the aortic near 0.30 s). A run
-past the next systole's onset (0.8 s, the waveform's period) is analysed as one beat to there.
+past the next systole's onset (0.8 s, the waveform's period) is analysed beat by beat, one column
+each: from the start to that onset, then every whole period it runs (--end 1.65: 0.8-1.6 s).
 --dt DT: the step (if not given, study_tools.LOADED_LEAFLET_STEPS: 1e-4, 6.25e-5 and 4e-5 s at
 n = 8, 12 and 16, below the loaded leaflets' step limit; 10 ms must be a whole number of steps). --grad-div G: Fluid/Grad-div
 stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' delta kernel instead

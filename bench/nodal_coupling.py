@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench" / "scenes"))
 from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 sys.path.insert(0, str(ROOT / "bench"))
-from study_tools import check_options, executable, flow_volumes  # noqa: E402
+from study_tools import check_options, demo_scene_as_benched, executable, flow_volumes  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",))
 
@@ -91,7 +91,7 @@ def run_2d(job):
 
 
 def demo_3d(points):
-    text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
+    text = demo_scene_as_benched()
     tag = f"3D demo, leaflets at {points}"
     text = text.replace("output/aortic_root_demo", str(WORK / slug(tag)))
     text, n = re.subn(r"set End time   = [0-9.]+", "set End time   = 0.0506", text)  # 3 steps from 0.05 s

@@ -26,13 +26,13 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, executable, ROOT, without_excluded_region  # noqa: E402
+from study_tools import check_options, demo_scene_as_benched, executable, ROOT, without_excluded_region  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__)
 
 VALSALVA = executable("valsalva")
 WORK = ROOT / "output" / "bench_pressure_laplacian"
-SCENE = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
+SCENE = demo_scene_as_benched()
 LAPLACIANS = ("assembled", "algebraic")
 
 

@@ -128,6 +128,17 @@ def with_position_update(text, update):
     return text
 
 
+def demo_scene_as_benched():
+    """prm/aortic_root_demo.prm with the midpoint rule (Coupling/Position update's default) in
+    place of its BDF2 positions and their comment: the 3D benches' documented runs predate the
+    demo's BDF2 (24 December 2026), and so they rerun as documented and --reuse finds them. A
+    bench's --position-update BDF2 (with_position_update) puts BDF2 back."""
+    text = (ROOT / "prm" / "aortic_root_demo.prm").read_text()
+    text, count = re.subn(r"\n(?:  #.*\n)*  set Position update = BDF2\n", "\n", text)
+    assert count == 1, "prm/aortic_root_demo.prm is expected to set Coupling/Position update = BDF2 once"
+    return text
+
+
 def with_leaflets_at_quadrature(text):
     """The 3D scene with its three leaflets coupled at Gauss points (Point density) instead of their nodes."""
     text, count = re.subn(r"set Coupling points *= *nodes", "set Coupling points = quadrature", text)

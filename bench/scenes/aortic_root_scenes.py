@@ -228,10 +228,14 @@ demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on
 #   forward at this dt. The wall moves at most 0.8 mm at 0.085 s, about what its tether gives
 #   under the root's pressure (P / (kappa t) = 1 mm at 120 mmHg).
 # The wall's c of 100 kPa and dt = 2e-4 s are within the explicit coupling's limit for this
-# wall at this grid, dt_max = 0.55 sqrt(rho h^3 / (c t)) = 3.1e-4 s (doc/performance.md, "The
-# wall's step limit"): with c = 1000 the wall's energy grows exponentially from t = 0.056 s, at
-# dt = 3e-4 s it grows 7 times faster than at 2e-4 by 0.089 s, and at 4e-4 s the run stops at
-# 0.091 s (a wall element inverts).
+# wall at this grid, dt_max = 0.55 sqrt(rho h^3 / (c t)) = 3.1e-4 s with the midpoint rule
+# (doc/performance.md, "The wall's step limit"): with c = 1000 the wall's energy grows
+# exponentially from t = 0.056 s, at dt = 3e-4 s it grows 7 times faster than at 2e-4 by 0.089 s,
+# and at 4e-4 s the run stops at 0.091 s (a wall element inverts). The demo moves its parts by
+# BDF2 positions, as prm/aortic_root.prm (Coupling, below; until 24 December 2026 it kept the
+# midpoint rule, and the 3D benches still run it so unless given --position-update BDF2): the
+# log's estimate is then 2.0 sqrt(rho h^3 / (c t)) = 1.1e-3 s, and this grid's wall, meshed half
+# open, ran stably to 8.3e-4 s (doc/performance.md, "The 3D wall's BDF2 limit"). dt stays 2e-4 s.
 # One Gauss point per P2 element (Minimum points = 1) inverts a leaflet element in the second
 # step: a one-point rule does not integrate the P2 shape functions (a vertex function is -1/8
 # at the centroid, its mean -1/20), so even a uniform fluid velocity gives the nodes
@@ -240,4 +244,5 @@ demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on
 open("prm/aortic_root.prm", "w").write(scene("output/aortic_root", "The paper's aortic root, fresh leaflets, 0.86 mm",
     16, 1, 2.5e-5, 0.8, 400, 20, full_header, 10000, 10000, 100, 1, position_update="BDF2"))
 open("prm/aortic_root_demo.prm", "w").write(scene("output/aortic_root_demo", "Aortic root demo: coarse grid, early systole",
-    8, 0, 2e-4, 0.085, 25, 25, demo_header, 1000, 1000, 100, 0, start=0.05, leaflet_points="nodes"))
+    8, 0, 2e-4, 0.085, 25, 25, demo_header, 1000, 1000, 100, 0, start=0.05, leaflet_points="nodes",
+    position_update="BDF2"))
