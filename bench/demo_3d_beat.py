@@ -206,6 +206,10 @@ def analyse(rows, folder, density, beat_end):
                   wall_speed=largest(rows, "wall", "max_velocity"), wall_speed_end=column(rows, "wall_max_velocity")[-1])
     limits = np.min([column(rows, k) for k in rows[0] if k.startswith("leaflet-") and k.endswith("_step_limit")], axis=0)
     result.update(step_limit=limits.min(), below_dt=float(np.mean(limits < dt)))
+    # dt over that limit at most, in the phases the closure splits the beat into (set below).
+    over = dt / np.where(limits > 0, limits, np.inf)
+    over_limit = lambda a, b: float(over[(t >= a) & (t < b)].max(initial=0))
+    result["phase_over_limit"] = [over_limit(t[0], np.inf)]  # split at the closure, if there is one, below
     result["ejection_end"] = first_time(t, aortic > lv, after=result["t_peak_flow"])
     # The volume through the inlet between two times (+ backward), trapezoidal as flow_volumes.
     backflow_volume = lambda a, b: -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1])
@@ -225,6 +229,11 @@ def analyse(rows, folder, density, beat_end):
         k -= 1
     # From there: a diastole's later forward flow (the leaflets' recoil) is no peak to start from.
     closing = closing_volume(list(t[k:]), list(q[k:]), list(dt[k:]), from_start=True)
+    reversal = closing[1] if closing else next((t[i] for i in range(k + 1, len(t)) if q[i - 1] > 0 >= q[i]), None)
+    if reversal is not None:
+        closure = closing[2] if closing else np.inf  # a run that stops while the valve closes
+        result["phase_over_limit"] = [over_limit(t[0], reversal), over_limit(reversal, closure),
+                                      over_limit(closure, np.inf) if closing else None]
     if closing is None:
         return result
     volume, reversal, closure = closing
@@ -320,6 +329,9 @@ def report(summary, beats):
         lambda r: f"{r['wall_speed']:.0f} / {r['wall_speed_end']:.0f}")
     row("largest elastic energy, a leaflet / the wall (erg)", lambda r: f"{r['leaflet_energy']:.0f} / {r['wall_energy']:.0f}")
     row("the leaflets' step limit: lowest (s), steps with dt above it", lambda r: f"{r['step_limit']:.2g}, {100 * r['below_dt']:.0f} %")
+    row("dt over the leaflets' step limit at most: to the flow's reversal / to the closure (or the run's end) / after it "
+        "(over the beat if the flow did not reverse)",
+        lambda r: " / ".join(f"{x:.1f}" if x is not None else "-" for x in r["phase_over_limit"]))
     for k, r in enumerate(beats):
         title = f" (beat {k + 1})" if len(beats) > 1 else ""
         start = "at rest" if k == 0 else "at the beat's start"

@@ -211,12 +211,12 @@ full_header = '''# The paper's aortic root in a cardiac cycle (a cluster run): t
 # sets it; the 0.43 mm variant at dt 6e-6 s: about 29000 core-hours), about 1 GB per rank.
 '''
 demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on the coarsest grid, from rest at
-# t = 0.05 s to 0.085 s (175 steps of 2e-4 s; about 2 min on 2 ranks, doc/performance.md), the
+# t = 0.05 s to 0.085 s (175 steps of 2e-4 s; 1.7 min on 2 ranks, doc/performance.md), the
 # whole pipeline (CT -> model -> coupled run -> ParaView files and a hemodynamics plot). The LV
-# pressure passes the aortic pressure at t = 0.057 s; the flow through the valve turns from
-# backward (down to -31 ml/s: at this grid the closed valve leaks) to forward (+177 ml/s at
+# pressure passes the aortic pressure at t = 0.056 s; the flow through the valve turns from
+# backward (down to -29 ml/s: at this grid the closed valve leaks) to forward (+180 ml/s at
 # 0.085 s), and the leaflets, first pushed towards the ventricle, open: their largest
-# displacement reaches 6 mm at 0.085 s (doc/results.md, 21 December 2026). The Q2 node spacing
+# displacement reaches 5.9 mm at 0.085 s (doc/results.md, 24 December 2026). The Q2 node spacing
 # of 3.4 mm gives the leaflets' IB_6 kernel a width of 2 cm, as wide as the root, so this is no
 # converged physics: the closed valve does not seal at this grid.
 # Differences from prm/aortic_root.prm besides the grid and dt:
@@ -225,8 +225,8 @@ demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on
 #   instead of 9 s, doc/nodal-coupling.md). The wall keeps its Gauss points (its Q1 nodes are
 #   up to 1.3 spacings apart);
 # - the tethers are 1000 kPa/cm^2, not 10000: a stiffer tether brings the wall's instability
-#   forward at this dt. The wall moves at most 0.8 mm at 0.085 s, about what its tether gives
-#   under the root's pressure (P / (kappa t) = 1 mm at 120 mmHg).
+#   forward at this dt with the midpoint rule. The wall moves at most 0.5 mm by 0.085 s, about
+#   what its tether gives under the root's pressure (P / (kappa t) = 1 mm at 120 mmHg).
 # The wall's c of 100 kPa and dt = 2e-4 s are within the explicit coupling's limit for this
 # wall at this grid, dt_max = 0.55 sqrt(rho h^3 / (c t)) = 3.1e-4 s with the midpoint rule
 # (doc/performance.md, "The wall's step limit"): with c = 1000 the wall's energy grows
@@ -235,7 +235,11 @@ demo_header = '''# The default scene of scripts/run-demo: prm/aortic_root.prm on
 # BDF2 positions, as prm/aortic_root.prm (Coupling, below; until 24 December 2026 it kept the
 # midpoint rule, and the 3D benches still run it so unless given --position-update BDF2): the
 # log's estimate is then 2.0 sqrt(rho h^3 / (c t)) = 1.1e-3 s, and this grid's wall, meshed half
-# open, ran stably to 8.3e-4 s (doc/performance.md, "The 3D wall's BDF2 limit"). dt stays 2e-4 s.
+# open, ran stably to 8.3e-4 s (doc/performance.md, "The 3D wall's BDF2 limit"). Over this window
+# BDF2 gives the midpoint run's flows and opening (forward volume 2.26 against 2.27 ml, 179.6
+# against 177.4 ml/s at 0.085 s, leaflets 5.94 against 5.96 mm) with the wall's fastest node at
+# 3 cm/s, not 13 and ringing (bench/demo_3d_beat.py --end 0.085 --dt 2e-4 [--position-update
+# BDF2]). dt stays 2e-4 s, the step the demo's figures were checked at.
 # One Gauss point per P2 element (Minimum points = 1) inverts a leaflet element in the second
 # step: a one-point rule does not integrate the P2 shape functions (a vertex function is -1/8
 # at the centroid, its mean -1/20), so even a uniform fluid velocity gives the nodes

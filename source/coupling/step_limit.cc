@@ -6,6 +6,20 @@
 
 namespace valsalva::coupling
 {
+  namespace
+  {
+    /// What the 3D valve's leaflets (n = 12, meshed half open; doc/performance.md, "The leaflets'
+    /// limit") ran at, in units of the estimate with each position update's constant. The
+    /// estimate takes their stiffest patch, a few hot elements, and has been far too strict.
+    std::string leaflets_measured(const bool bdf2_positions)
+    {
+      return bdf2_positions ? "with BDF2 positions they opened and ejected stably at up to 22 times it and closed at 11 "
+                              "times it, while a closure at 21 times it inverted a leaflet element" :
+                              "with midpoint positions they ran a whole beat at up to 14 times it through the opening, "
+                              "the ejection and the closure, and 28 times it in diastole";
+    }
+  } // namespace
+
   double ThinWallStepLimit::time_scale() const
   {
     return std::sqrt(density * spacing * spacing * spacing / (modulus * thickness));
@@ -60,7 +74,17 @@ namespace valsalva::coupling
     line.precision(3);
     line << "Warning: Time stepping/Time step = " << dt << " s is " << dt / limit << " times part " << part_name
          << "'s thin-wall step limit (" << limit << " s, c = " << modulus / units::kPa << " kPa"
-         << (modulus_origin.empty() ? "" : " " + modulus_origin) << "), and runs above " << safe_fraction
+         << (modulus_origin.empty() ? "" : " " + modulus_origin) << ")";
+    if (fibre_reinforced)
+      {
+        line << ". The estimate takes the part's stiffest patch: a uniformly stretched fibre ring (2D, midpoint "
+             << "positions) went unstable at 1.4-2.0 times it, but for the 3D valve's leaflets it has been far too strict: "
+             << leaflets_measured(bdf2_positions) << " (doc/performance.md, \"The leaflets' limit\"). Watch the columns "
+             << part_name << "_elastic_energy and " << part_name << "_max_velocity; if they grow, reduce the time step below "
+             << safe << " s.";
+        return line.str();
+      }
+    line << ", and runs above " << safe_fraction
          << " of it have grown unstable: expect its elastic energy to grow until the run stops. Reduce the time step "
          << "below " << safe << " s";
     if (modulus_origin.empty())

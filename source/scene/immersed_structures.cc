@@ -226,6 +226,8 @@ namespace valsalva
     limit.thickness = p.thickness;
     limit.bdf2_positions = bdf2_positions();
     limit.modulus   = p.forces->largest_stretch_modulus(d, limit.spacing);
+    limit.fibre_reinforced = !std::all_of(p.parameters->materials.begin(), p.parameters->materials.end(),
+                                          [](const auto &m) { return m.second.law == "neo-Hookean"; });
     if (limit.modulus <= 0 || !limit.thin(coupling::half_support(p.coupling->parameters().kernel)))
       return {};
     return limit;
@@ -237,9 +239,7 @@ namespace valsalva
     auto limit = step_limit_of(p, p.ghosted(p.part->make_vector()), levels_to_come);
     if (!limit)
       return "";
-    const bool neo_hookean = std::all_of(p.parameters->materials.begin(), p.parameters->materials.end(),
-                                         [](const auto &m) { return m.second.law == "neo-Hookean"; });
-    if (!neo_hookean)
+    if (limit->fibre_reinforced)
       limit->modulus_origin = "its stiffest stretch modulus at rest; stretched fibres are stiffer and the run "
                               "re-estimates it every " + std::to_string(step_limit_interval) + " steps, column " +
                               p.part->name() + "_step_limit";

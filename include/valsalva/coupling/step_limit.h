@@ -32,6 +32,9 @@
  * One constant for every kernel and coupling point: IB_4 and IB_6 lift the ring's limit by only
  * 1.2-1.4 times, nodes not at all (bench/explicit_step_limit.py --kernels), so the law is on
  * the safe side for them.
+ * For the leaflets the estimate takes their stiffest patch, a few hot elements under the
+ * exponential fibres, and the 3D valve ran far above it (14-28 times with the midpoint rule,
+ * up to 22 with BDF2); their warning says so instead of predicting a growth.
  */
 #include <string>
 
@@ -57,6 +60,11 @@ namespace valsalva::coupling
     std::string modulus_origin;
     double thickness = 0; ///< t (cm)
     bool   bdf2_positions = false; ///< Coupling/Position update = BDF2 (else midpoint)
+    /// The modulus is a fibre law's stiffest patch (the leaflets), not a neo-Hookean c. Its
+    /// warning then says what the runs showed: a uniformly stretched fibre ring went unstable at
+    /// 1.4-2.0 times the estimate, but the 3D valve's leaflets, stiff in a few patches only, ran
+    /// stably far above it (doc/performance.md, "The leaflets' limit").
+    bool   fibre_reinforced = false;
 
     /// The law's constant for the position update.
     double fitted_constant() const { return bdf2_positions ? bdf2_constant : midpoint_constant; }
@@ -78,7 +86,8 @@ namespace valsalva::coupling
     /// it; or, in the viscous regime, that the law does not apply.
     std::string describe(const std::string &part_name, const double dt) const;
     /// The warning of describe() alone: empty when @p dt is below safe_fraction of the
-    /// estimate or the law does not apply.
+    /// estimate or the law does not apply. It names the time-step entry, the part and the dt
+    /// below safe_fraction of the estimate, and for a neo-Hookean part the c that would be.
     std::string warning(const std::string &part_name, const double dt) const;
   };
 } // namespace valsalva::coupling
