@@ -1,6 +1,6 @@
 """Writes prm/aortic_root.prm and prm/aortic_root_demo.prm (one source for their shared blocks).
 Run from the top folder: /usr/bin/python3 bench/scenes/aortic_root_scenes.py"""
-import sys
+import math
 
 from scene_blocks import blood, circulation, circulation_boundaries, no_slip
 
@@ -13,9 +13,13 @@ from scene_blocks import blood, circulation, circulation_boundaries, no_slip
 # within 0.3 % of the run without it (max |u|, leaflet speed, elastic energy, inflow) and take
 # the same time. What it does to the 3D leaflets' ringing after closure is not measured.
 GRAD_DIV = 10
-POSITION_UPDATE_BDF2 = '''  # The parts move by BDF2 positions (doc/coupling.md, "Position update"). The midpoint rule with
+def position_update_bdf2(kappa_wall, dt):
+    """The Coupling entry for BDF2 positions, with why for this scene's tether (kPa/cm^2) and dt."""
+    omega = math.sqrt(kappa_wall * 1e4 / 1.0)  # rad/s: sqrt(kappa / rho), kappa in dyn/cm^3, rho 1 g/cm^3
+    omega_text = f"{omega:.2g}".replace("e+0", "e")
+    return f'''  # The parts move by BDF2 positions (doc/coupling.md, "Position update"). The midpoint rule with
   # the fluid's BDF2 grows an oscillation by omega^2 dt / 4 per second: for the wall's tether
-  # (omega = sqrt(kappa / rho) = 1e4 rad/s, omega dt = 0.25) that is 625 /s less the fluid's
+  # (omega = sqrt(kappa / rho) = {omega_text} rad/s, omega dt = {omega * dt:.2g}) that is {omega ** 2 * dt / 4:.0f} /s less the fluid's
   # damping. It rang one wall node in every undamped 3D run of the demo grids (at kappa = 1000).
   # BDF2 damps it: at n = 12 the wall's fastest node fell from 11 to 4 cm/s over 0.11-0.16 s
   # where the midpoint rule grew it to 678, with the same flow (doc/results.md, "BDF2 positions").
@@ -164,11 +168,11 @@ subsection Structure
       end
     end
   end
-''' + "".join(leaflet(k).replace("TETHER", str(kappa_leaflet)) for k in (1, 2, 3)) + f'''end
+''' + "".join(leaflet(k).replace("TETHER", str(kappa_leaflet)) for k in (1, 2, 3)) + '''end
 
 subsection Coupling
   set Max displacement per step = 0.5
-''' + (POSITION_UPDATE_BDF2 if position_update == "BDF2" else "") + coupling_part("wall", "IB_3", minimum_points) + "".join(
+''' + (position_update_bdf2(kappa_wall, dt) if position_update == "BDF2" else "") + coupling_part("wall", "IB_3", minimum_points) + "".join(
         coupling_part(f"leaflet-{k}", "IB_6", minimum_points, leaflet_points) for k in (1, 2, 3)) + '''end
 '''
 
