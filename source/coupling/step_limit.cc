@@ -14,7 +14,7 @@ namespace valsalva::coupling
     std::string leaflets_measured(const bool bdf2_positions)
     {
       return bdf2_positions ? "with BDF2 positions they opened and ejected stably at up to 22 times it and closed at 11 "
-                              "times it, while a closure at 21 times it inverted a leaflet element" :
+                              "times it, while closures at 13 and 21 times it failed" :
                               "with midpoint positions they ran a whole beat at up to 14 times it through the opening, "
                               "the ejection and the closure, and 28 times it in diastole";
     }

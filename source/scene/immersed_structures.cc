@@ -117,6 +117,8 @@ namespace valsalva
     // Diagnostics of the last step.
     double energy = 0, volume = 0, enclosed = 0, max_displacement = 0, max_velocity = 0, step_fraction = 0, force_defect = 0,
            adjoint_defect = 0;
+    double smallest_J      = 1; ///< det F at the Gauss points where the forces acted
+    double previous_energy = 0; ///< the elastic energy where the forces acted in the step before
     structure::BoundaryShape<dim> shape; ///< of the enclosing boundary
     unsigned int max_rule = 0;
     double thickness = 0;          ///< reference thickness 2 V / S, for the step limit
@@ -329,7 +331,8 @@ namespace valsalva
         p->coupling->move_points(p->part->displacement());
         measure(*p);
         Vector f = p->part->make_vector();
-        p->energy = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
+        p->energy     = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
+        p->smallest_J = p->forces->smallest_jacobian();
         update_step_limit(*p, scene_.parameters().time_step, 0);
       }
   }
@@ -381,7 +384,9 @@ namespace valsalva
           Vector f = part.make_vector(), F = part.make_vector();
           try
             {
-              p->energy = p->forces->nodal_forces(p->d_force, p->ghosted(p->U_start), f);
+              p->previous_energy = p->energy;
+              p->energy          = p->forces->nodal_forces(p->d_force, p->ghosted(p->U_start), f);
+              p->smallest_J      = p->forces->smallest_jacobian();
             }
           catch (ExceptionBase &e)
             {
@@ -471,11 +476,20 @@ namespace valsalva
             message << "Stability guard: part " << part.name() << " moved " << std::setprecision(3)
                     << p->step_fraction << " Eulerian spacings (" << motion << " cm) in step " << step << " (t = "
                     << fluid_.time() << " s), more than Coupling/Max displacement per step = "
-                    << parameters_.max_step_fraction
-                    << ". The explicit coupling is unstable or inaccurate at Time stepping/Time step = " << dt
-                    << " s; reduce it (to about "
-                    << (std::isfinite(p->step_fraction) ? dt * parameters_.max_step_fraction / p->step_fraction / 2 : dt / 10)
-                    << " s) or soften the part (tether, material).";
+                    << parameters_.max_step_fraction << ". ";
+            if (const CoupledPart *source = energy_jump_part())
+              // That part's forces, not this step's size, moved the fluid: a smaller dt from here does not help.
+              message << "Part " << source->part->name() << "'s elastic energy jumped " << source->energy / source->previous_energy
+                      << "-fold in this step (" << source->previous_energy << " to " << source->energy
+                      << " erg; its smallest det F at the Gauss points " << source->smallest_J << ", column "
+                      << source->part->name() << "_smallest_J): its forces, and with them the fluid, jumped. The path "
+                      << "into this state was lost before this step: resume from an earlier checkpoint with a smaller "
+                      << "Time stepping/Time step, or refine that part's mesh.";
+            else
+              message << "The explicit coupling is unstable or inaccurate at Time stepping/Time step = " << dt
+                      << " s; reduce it (to about "
+                      << (std::isfinite(p->step_fraction) ? dt * parameters_.max_step_fraction / p->step_fraction / 2 : dt / 10)
+                      << " s) or soften the part (tether, material).";
             AssertThrow(false, ExcSceneError(message.str()));
           }
         Vector d_new = p->d_start;
@@ -504,6 +518,17 @@ namespace valsalva
         if (step % step_limit_interval == 0)
           update_step_limit(*p, dt, step);
       }
+  }
+
+  template <int dim>
+  const typename ImmersedStructures<dim>::CoupledPart *ImmersedStructures<dim>::energy_jump_part() const
+  {
+    const CoupledPart *most = nullptr;
+    for (const auto &p : parts_)
+      if (p->previous_energy > 0 && p->energy > energy_jump * p->previous_energy &&
+          (!most || p->energy / p->previous_energy > most->energy / most->previous_energy))
+        most = p.get();
+    return most;
   }
 
   template <int dim>
@@ -582,7 +607,7 @@ namespace valsalva
         const std::string n = p->part->name() + "_";
         for (const char *c : {"elastic_energy", "volume", "enclosed_volume", "enclosing_min_radius",
                               "enclosing_max_radius", "max_displacement", "max_velocity", "step_fraction", "spread_force_defect",
-                              "adjoint_defect", "max_points_per_direction", "step_limit"})
+                              "adjoint_defect", "max_points_per_direction", "step_limit", "smallest_J"})
           names.push_back(n + c);
       }
     return names;
@@ -595,7 +620,7 @@ namespace valsalva
     for (const auto &p : parts_)
       for (const double v : {p->energy, p->volume, p->enclosed, p->shape.min_radius, p->shape.max_radius,
                              p->max_displacement, p->max_velocity, p->step_fraction, p->force_defect, p->adjoint_defect,
-                             double(p->max_rule), p->step_limit})
+                             double(p->max_rule), p->step_limit, p->smallest_J})
         values.push_back(v);
     return values;
   }
@@ -731,6 +756,10 @@ namespace valsalva
             p->step_limit_warned = archive.get_scalar(key + "/step limit warned") != 0;
           }
         measure(*p); // the points follow in the next step's before_fluid_step()
+        // The energy at the loaded state: the first step's jump test (energy_jump_part) needs one.
+        Vector f      = p->part->make_vector();
+        p->energy     = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
+        p->smallest_J = p->forces->smallest_jacobian();
       }
   }
 

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -219,6 +220,7 @@ namespace valsalva::structure
     double                                   energy   = 0;
     bool                                     inverted = false;
     unsigned int                             first_inverted = numbers::invalid_unsigned_int;
+    double                                   smallest_J     = std::numeric_limits<double>::infinity();
 
     residual = 0;
     if (tangent)
@@ -239,6 +241,7 @@ namespace valsalva::structure
               for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
                 {
                   F[q]              = deformation_gradient<dim>(grad_d[q]);
+                  smallest_J        = std::min(smallest_J, determinant(F[q])); // before a law throws on J <= 0
                   const FibreFrame &frame =
                     material.isochoric->uses_fibres() ? frames[cell->active_cell_index()][q] : no_fibres;
                   energy += add_stress_terms<dim>(*material.isochoric, F[q], frame, fe_values, q, component, local_r, K);
@@ -336,6 +339,7 @@ namespace valsalva::structure
     if (raw_residual)
       raw_residual->compress(VectorOperation::add);
     first_inverted_cell_ = Utilities::MPI::min(first_inverted, part_.comm());
+    smallest_jacobian_   = Utilities::MPI::min(smallest_J, part_.comm());
     if (Utilities::MPI::logical_or(inverted, part_.comm()))
       return std::numeric_limits<double>::quiet_NaN();
     return Utilities::MPI::sum(energy, part_.comm());

@@ -34,7 +34,8 @@
  * the safe side for them.
  * For the leaflets the estimate takes their stiffest patch, a few hot elements under the
  * exponential fibres, and the 3D valve ran far above it (14-28 times with the midpoint rule,
- * up to 22 with BDF2); their warning says so instead of predicting a growth.
+ * up to 22 with BDF2 in the ejection, 11 in the closure, which failed at 13 and 21); their
+ * warning says so instead of predicting a growth.
  */
 #include <string>
 

@@ -145,6 +145,13 @@ namespace valsalva
     /// Steps between re-estimates of the step limit (a tangent evaluation at every quadrature
     /// point; every step would add about half a force evaluation to each step).
     static constexpr unsigned int step_limit_interval = 10;
+    /// The part whose elastic energy (where the forces act) grew most in this step, if by more
+    /// than energy_jump times: when the stability guard stops a run, the cause. In the n = 12
+    /// beat at dt 4e-4 s a leaflet's energy grew 2.6-fold in the step the fluid blew up, the
+    /// wall's by 1 % (doc/results.md, "A larger step through the closure"); a step otherwise
+    /// changes it by a few per cent.
+    const CoupledPart *energy_jump_part() const;
+    static constexpr double energy_jump = 1.5;
 
     Scene                                    &scene_;
     fluid::NavierStokes<dim>                 &fluid_;

@@ -49,6 +49,11 @@ namespace valsalva::structure
 
     CellQuantities cell_quantities(const dealii::TrilinosWrappers::MPI::Vector &d) const;
 
+    /// The smallest det F at the quadrature points of the last assembly, over all ranks: how
+    /// close the part is to an inverted element (0 or less: inverted). A folding element's
+    /// forces grow without bound as it approaches 0, and they drive the fluid with them.
+    double smallest_jacobian() const { return smallest_jacobian_; }
+
     /**
      * How stiff the part is against stretch where it is stiffest, for the explicit step limit:
      * the equivalent_stretch_modulus of the isochoric laws at the displacement @p d (with
@@ -65,6 +70,7 @@ namespace valsalva::structure
 
     /// The lowest active-cell index of an element found inverted by the last assembly.
     mutable unsigned int          first_inverted_cell_ = dealii::numbers::invalid_unsigned_int;
+    mutable double                smallest_jacobian_   = 1; ///< of the last assembly
     const Part<dim>              &part_;
     const MaterialMap            &materials_;
     const FibreField<dim>        &fibres_;

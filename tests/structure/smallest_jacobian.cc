@@ -1,0 +1,67 @@
+// ElasticForces::smallest_jacobian(), the column <part>_smallest_J of coupled runs: the smallest
+// det F at the part's Gauss points in the last force evaluation, over all ranks. On the unit
+// square (4 x 4 Q2 cells, QGauss(3), neo-Hookean), with displacements that Q2 reproduces
+// exactly, the expected values are the closed forms of det F at the Gauss points:
+//  - uniform stretch d = (0.2 x, -0.1 y): J = 1.2 * 0.9 = 1.08 everywhere;
+//  - d = (-0.4 x^2, 0): J = 1 - 0.8 x, smallest at the largest Gauss abscissa,
+//    x = 0.75 + 0.25 (1 + sqrt(3/5)) / 2, so J = 0.2225403 (not the field's 0.2 at x = 1: the
+//    value is where the forces are evaluated);
+//  - an inverted state d = (-1.5 x, 0): J = -0.5; the force evaluation stops with an error
+//    that names an inverted element (the run's guard reports it), and the smallest J is still
+//    that of the state.
+#include <valsalva/base/units.h>
+#include <valsalva/structure/elastic_forces.h>
+#include <valsalva/structure/materials.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include "../part_helpers.h"
+#include "../tests.h"
+
+using namespace dealii;
+using namespace valsalva;
+using namespace valsalva::structure;
+using namespace valsalva::testing;
+
+int main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  Part<2> part("square", PartDiscretisation::generated("Q2", "subdivided_hyper_rectangle", "4, 4 : 0, 0 : 1, 1 : false"),
+               MPI_COMM_WORLD);
+  const FibreField<2>          fibres(part, FibreParameters());
+  const PartBoundaryConditions free;
+  MaterialMap                  materials;
+  Material                     m;
+  m.isochoric = std::make_unique<IsochoricNeoHookean>(10 * units::kPa);
+  materials.emplace(0, std::move(m));
+  const ElasticForces<2> forces(part, materials, fibres, free);
+
+  std::string error;
+  const auto  smallest_J = [&](const std::string &expressions) {
+    FunctionParser<2> f(2);
+    f.initialize("x, y", expressions, {});
+    auto d = part.make_vector();
+    VectorTools::interpolate(part.mapping(), part.dof_handler(), f, d);
+    part.set_displacement(d);
+    auto force = part.make_vector();
+    try
+      {
+        forces.nodal_forces(part.displacement(), part.velocity(), force);
+      }
+    catch (const ExceptionBase &e)
+      {
+        error = e.what();
+      }
+    return forces.smallest_jacobian();
+  };
+  out() << "uniform stretch: ";
+  check_range("|J - 1.08|", std::abs(smallest_J("0.2 * x; -0.1 * y") - 1.08), 0, 1e-12);
+  const double x_last = 0.75 + 0.25 * (1 + std::sqrt(0.6)) / 2;
+  out() << "J = 1 - 0.8 x: ";
+  check_range("|J - (1 - 0.8 x) at the last Gauss point|", std::abs(smallest_J("-0.4 * x * x; 0") - (1 - 0.8 * x_last)), 0, 1e-12);
+  out() << "inverted: ";
+  check_range("|J + 0.5|", std::abs(smallest_J("-1.5 * x; 0") + 0.5), 0, 1e-12);
+  out() << "inverted: the force evaluation names an inverted element: "
+        << (error.find("inverted") != std::string::npos ? "yes" : "no") << "\n";
+}
