@@ -11,12 +11,7 @@
 //    f_v = 0 (a viscous law must not resist rigid rotation);
 //  - at zero velocity the forces are the elastic ones (quasi-static solves are unchanged).
 // A negative Viscosity stops with an error that names the entry.
-#include <valsalva/base/units.h>
 #include <valsalva/structure/elastic_forces.h>
-#include <valsalva/structure/materials.h>
-
-#include <deal.II/base/function_parser.h>
-#include <deal.II/numerics/vector_tools.h>
 
 #include "../part_helpers.h"
 #include "../tests.h"
@@ -26,42 +21,21 @@ using namespace valsalva;
 using namespace valsalva::structure;
 using namespace valsalva::testing;
 
-namespace
-{
-  TrilinosWrappers::MPI::Vector interpolate(const Part<2> &part, const std::string &expressions)
-  {
-    FunctionParser<2> f(2);
-    f.initialize("x, y", expressions, {});
-    auto v = part.make_vector();
-    VectorTools::interpolate(part.mapping(), part.dof_handler(), f, v);
-    return v;
-  }
-
-  MaterialMap neo_hookean(const double viscosity)
-  {
-    MaterialMap materials;
-    Material    m;
-    m.isochoric = std::make_unique<IsochoricNeoHookean>(10 * units::kPa);
-    m.viscosity = viscosity;
-    materials.emplace(0, std::move(m));
-    return materials;
-  }
-} // namespace
 
 int main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  Part<2> part("square", PartDiscretisation::generated("Q2", "subdivided_hyper_rectangle", "4, 4 : 0, 0 : 1, 1 : false"),
-               MPI_COMM_WORLD);
+  const auto square = unit_square_q2();
+  auto      &part   = *square;
   const FibreField<2>          fibres(part, FibreParameters());
   const PartBoundaryConditions free;
-  const MaterialMap            elastic = neo_hookean(0), viscous = neo_hookean(2.0);
+  const MaterialMap            elastic = neo_hookean_10_kPa(0), viscous = neo_hookean_10_kPa(2.0);
   const ElasticForces<2>       elastic_forces(part, elastic, fibres, free), viscous_forces(part, viscous, fibres, free);
 
   // The viscous nodal forces f_v in state (d, U), and the power -f_v . U they dissipate.
   const auto viscous_part = [&](const std::string &d, const std::string &U) {
-    part.set_displacement(interpolate(part, d));
-    part.set_velocity(interpolate(part, U));
+    part.set_displacement(interpolated(part, d));
+    part.set_velocity(interpolated(part, U));
     auto f_e = part.make_vector(), f_v = part.make_vector();
     elastic_forces.nodal_forces(part.displacement(), part.velocity(), f_e);
     viscous_forces.nodal_forces(part.displacement(), part.velocity(), f_v);

@@ -9,12 +9,7 @@
 //  - an inverted state d = (-1.5 x, 0): J = -0.5; the force evaluation stops with an error
 //    that names an inverted element (the run's guard reports it), and the smallest J is still
 //    that of the state.
-#include <valsalva/base/units.h>
 #include <valsalva/structure/elastic_forces.h>
-#include <valsalva/structure/materials.h>
-
-#include <deal.II/base/function_parser.h>
-#include <deal.II/numerics/vector_tools.h>
 
 #include "../part_helpers.h"
 #include "../tests.h"
@@ -27,23 +22,16 @@ using namespace valsalva::testing;
 int main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  Part<2> part("square", PartDiscretisation::generated("Q2", "subdivided_hyper_rectangle", "4, 4 : 0, 0 : 1, 1 : false"),
-               MPI_COMM_WORLD);
+  const auto                   square = unit_square_q2();
+  auto                        &part   = *square;
   const FibreField<2>          fibres(part, FibreParameters());
   const PartBoundaryConditions free;
-  MaterialMap                  materials;
-  Material                     m;
-  m.isochoric = std::make_unique<IsochoricNeoHookean>(10 * units::kPa);
-  materials.emplace(0, std::move(m));
-  const ElasticForces<2> forces(part, materials, fibres, free);
+  const MaterialMap            materials = neo_hookean_10_kPa();
+  const ElasticForces<2>       forces(part, materials, fibres, free);
 
   std::string error;
   const auto  smallest_J = [&](const std::string &expressions) {
-    FunctionParser<2> f(2);
-    f.initialize("x, y", expressions, {});
-    auto d = part.make_vector();
-    VectorTools::interpolate(part.mapping(), part.dof_handler(), f, d);
-    part.set_displacement(d);
+    part.set_displacement(interpolated(part, expressions));
     auto force = part.make_vector();
     try
       {

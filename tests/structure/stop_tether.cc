@@ -15,7 +15,6 @@
 // Exact up to round-off (Q2 reproduces the constant displacement). The tangent's consistency
 // with these forces is checked in elastic_forces_consistency. A zero Direction is an error that
 // names the entry, as does an Offset that is not an expression.
-#include <valsalva/base/units.h>
 #include <valsalva/structure/elastic_forces.h>
 
 #include <sstream>
@@ -31,13 +30,10 @@ using namespace valsalva::testing;
 int main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  Part<2> part("square", PartDiscretisation::generated("Q2", "subdivided_hyper_rectangle", "4, 4 : 0, 0 : 1, 1 : false"),
-               MPI_COMM_WORLD);
+  const auto          square = unit_square_q2();
+  auto               &part   = *square;
   const FibreField<2> fibres(part, FibreParameters());
-  MaterialMap         materials;
-  Material            m;
-  m.isochoric = std::make_unique<IsochoricNeoHookean>(10 * units::kPa);
-  materials.emplace(0, std::move(m));
+  const MaterialMap   materials = neo_hookean_10_kPa();
   PartBoundaryConditions conditions;
   conditions.stop_stiffness = 1e5;
   conditions.stop_direction = {{0.6, 0.8, 0}};
