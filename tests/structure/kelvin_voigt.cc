@@ -21,12 +21,11 @@ using namespace valsalva;
 using namespace valsalva::structure;
 using namespace valsalva::testing;
 
-
 int main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const auto square = unit_square_q2();
-  auto      &part   = *square;
+  const auto                   square = unit_square_q2();
+  auto                        &part   = *square;
   const FibreField<2>          fibres(part, FibreParameters());
   const PartBoundaryConditions free;
   const MaterialMap            elastic = neo_hookean_10_kPa(0), viscous = neo_hookean_10_kPa(2.0);
