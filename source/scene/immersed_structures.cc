@@ -125,6 +125,14 @@ namespace valsalva
     double step_limit = 0;         ///< at the last estimate (0: the thin-wall law does not apply)
     bool   step_limit_warned = false;
 
+    /// The nodal forces @p f at (@p d, @p U), both with ghosts, and the energy and smallest
+    /// det F there (the diagnostics of where the forces act).
+    void evaluate_forces(const Vector &d, const Vector &U, Vector &f)
+    {
+      energy     = forces->nodal_forces(d, U, f);
+      smallest_J = forces->smallest_jacobian();
+    }
+
     void project(const Vector &nodal, Vector &field) const
     {
       if (projection)
@@ -331,8 +339,7 @@ namespace valsalva
         p->coupling->move_points(p->part->displacement());
         measure(*p);
         Vector f = p->part->make_vector();
-        p->energy     = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
-        p->smallest_J = p->forces->smallest_jacobian();
+        p->evaluate_forces(p->part->displacement(), p->part->velocity(), f);
         update_step_limit(*p, scene_.parameters().time_step, 0);
       }
   }
@@ -385,8 +392,7 @@ namespace valsalva
           try
             {
               p->previous_energy = p->energy;
-              p->energy          = p->forces->nodal_forces(p->d_force, p->ghosted(p->U_start), f);
-              p->smallest_J      = p->forces->smallest_jacobian();
+              p->evaluate_forces(p->d_force, p->ghosted(p->U_start), f);
             }
           catch (ExceptionBase &e)
             {
@@ -757,9 +763,8 @@ namespace valsalva
           }
         measure(*p); // the points follow in the next step's before_fluid_step()
         // The energy at the loaded state: the first step's jump test (energy_jump_part) needs one.
-        Vector f      = p->part->make_vector();
-        p->energy     = p->forces->nodal_forces(p->part->displacement(), p->part->velocity(), f);
-        p->smallest_J = p->forces->smallest_jacobian();
+        Vector f = p->part->make_vector();
+        p->evaluate_forces(p->part->displacement(), p->part->velocity(), f);
       }
   }
 
