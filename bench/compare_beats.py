@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, option_value  # noqa: E402
+from study_tools import check_options, option_value, positional_arguments  # noqa: E402
 
 
 def time_series(folder):
@@ -45,7 +45,7 @@ def main():
     check_options(__doc__, values={"--window": float, "--from": float}, positional=True)
     window = option_value("--window", float, 0.01)
     start = option_value("--from", float)
-    folders = [a for i, a in enumerate(sys.argv[1:]) if not a.startswith("--") and sys.argv[i] not in ("--window", "--from")]
+    folders = positional_arguments(("--window", "--from"))
     if len(folders) < 2:
         sys.exit("bench/compare_beats.py: give two or more bench_demo_3d_beat_* folders")
     runs = [time_series(f) for f in folders]

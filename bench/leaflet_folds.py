@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from study_tools import check_options, option_value  # noqa: E402
+from study_tools import check_options, option_value, positional_arguments  # noqa: E402
 if __name__ == "__main__":
     check_options(__doc__, values={"--from": float, "--to": float}, positional=True)
 from leaflet_sweep import LEAFLETS, leaflet_outputs, read_output  # noqa: E402
@@ -43,7 +43,7 @@ def worst_element(pvtu):
 
 
 def main():
-    folders = [Path(a) for i, a in enumerate(sys.argv[1:]) if not a.startswith("--") and sys.argv[i] not in ("--from", "--to")]
+    folders = [Path(a) for a in positional_arguments(("--from", "--to"))]
     for folder in folders:
         run = folder if (folder / "leaflet-1.pvd").exists() else next(folder.glob("*/leaflet-1.pvd")).parent
         print(f"`{run}`: per output, each leaflet's smallest volume ratio (deformed / reference) of an element's "

@@ -83,6 +83,13 @@ def check_options(doc, flags=(), values=None, positional=False):
         index += 2
 
 
+def positional_arguments(valued_options):
+    """The command line's arguments that are neither options (a leading --) nor the value after
+    one of valued_options (for a bench whose check_options was given positional=True)."""
+    arguments = sys.argv[1:]
+    return [a for i, a in enumerate(arguments) if not a.startswith("--") and (i == 0 or arguments[i - 1] not in valued_options)]
+
+
 def parsed(kind, text):
     """text read as kind (as check_options takes it): a tuple of words keeps the word."""
     return text if isinstance(kind, tuple) else kind(text)
