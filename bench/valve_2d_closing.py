@@ -45,35 +45,43 @@ def column(rows, name):
     return [float(r[name]) for r in rows]
 
 
+CLOSING_HEADER = ("status | forward volume (ml) | closing volume (ml) | closure took (ms) | leakage (ml) | "
+                  "peak pressure drop (mmHg) | peak fluid speed (cm/s) | wall time (s)")
+CLOSING_DEFINITIONS = ("The closing volume runs from the end of forward flow to the closure, when the backflow has "
+                       "fallen below a fifth of its peak; the leakage is the backflow volume over "
+                       f"{LEAK_WINDOW[0]}-{LEAK_WINDOW[1]} s, after the closure. The pressure drop is the peak of "
+                       "P_in - P_out (the inlet's and the outlet's mean pressures) while the flow is forward. "
+                       "2D volumes times D_eff (ml).")
+
+
+def closing_cells(summary, rows):
+    """The table cells of CLOSING_HEADER for one 0.5 s run: its status, forward, closing and
+    leakage volumes, the closure's duration, the peak pressure drop and fluid speed, wall time."""
+    t, q, dt = column(rows, "time"), column(rows, "Q_out"), column(rows, "dt")
+    forward, _ = flow_volumes(t, q)
+    closing = closing_volume(t, q, dt) if t[-1] >= LEAK_WINDOW[0] else None
+    after = [i for i in range(len(t)) if LEAK_WINDOW[0] <= t[i] < LEAK_WINDOW[1]]
+    leakage = (flow_volumes([t[i] for i in after], [q[i] for i in after])[1] * EFFECTIVE_DEPTH
+               if t[-1] >= LEAK_WINDOW[1] - 1e-9 else None)
+    drop = max((p_lv - p_ao for p_lv, p_ao, flow in zip(column(rows, "P_in"), column(rows, "P_out"), q) if flow > 0),
+               default=0.0)
+    return [status_text(summary, rows), f"{forward * EFFECTIVE_DEPTH:.1f}",
+            "-" if closing is None else f"{closing[0] * EFFECTIVE_DEPTH:.2f}",
+            "-" if closing is None else f"{1000 * (closing[2] - closing[1]):.0f}",
+            "-" if leakage is None else f"{leakage:.2f}", f"{drop:.1f}",
+            f"{max(column(rows, 'max_velocity')):.0f}", f"{summary.get('wall_time', 0):.0f}"]
+
+
 def main():
     results = run_all(WORK, run, ANGLES)
     lines = ["# The 2D valve: the leaflets' stress-free angle against the closing volume", "",
              f"`bench/valve_2d_closing.py`: `prm/valve_2d.prm`'s scene (dt 2.5e-5 s, cells of 0.2 cm, IB_4, leaflets "
              "c = 100 kPa with 10 P viscosity, grad-div 10) with the leaflets meshed at other angles from their closed "
-             f"position (the scene: {SCENE_ANGLE} degrees), t = 0 to {END} s, one core per run. The closing volume runs "
-             "from the end of forward flow to the closure, when the backflow has fallen below a fifth of its peak; "
-             f"the leakage is the backflow volume over {LEAK_WINDOW[0]}-{LEAK_WINDOW[1]} s, after the closure. The pressure "
-             "drop is the peak of P_in - P_out (the inlet's and the outlet's mean pressures) while the flow is "
-             "forward. 2D volumes times D_eff (ml).", "",
-             "| meshed open (degrees) | status | forward volume (ml) | closing volume (ml) | closure took (ms) | "
-             "leakage (ml) | peak pressure drop (mmHg) | peak fluid speed (cm/s) | wall time (s) |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             f"position (the scene: {SCENE_ANGLE} degrees), t = 0 to {END} s, one core per run. " + CLOSING_DEFINITIONS,
+             "", "| meshed open (degrees) | " + CLOSING_HEADER + " |", "|---|---|---|---|---|---|---|---|---|"]
     for angle, summary, rows in results:
-        t, q, dt = column(rows, "time"), column(rows, "Q_out"), column(rows, "dt")
-        forward, _ = flow_volumes(t, q)
-        closing = closing_volume(t, q, dt) if t[-1] >= LEAK_WINDOW[0] else None
-        after = [i for i in range(len(t)) if LEAK_WINDOW[0] <= t[i] < LEAK_WINDOW[1]]
-        leakage = (flow_volumes([t[i] for i in after], [q[i] for i in after])[1] * EFFECTIVE_DEPTH
-                   if t[-1] >= LEAK_WINDOW[1] - 1e-9 else None)
-        drop = max((p_lv - p_ao for p_lv, p_ao, flow in zip(column(rows, "P_in"), column(rows, "P_out"), q) if flow > 0),
-                   default=0.0)
-        cells = [f"{forward * EFFECTIVE_DEPTH:.1f}",
-                 "-" if closing is None else f"{closing[0] * EFFECTIVE_DEPTH:.2f}",
-                 "-" if closing is None else f"{1000 * (closing[2] - closing[1]):.0f}",
-                 "-" if leakage is None else f"{leakage:.2f}", f"{drop:.1f}",
-                 f"{max(column(rows, 'max_velocity')):.0f}", f"{summary.get('wall_time', 0):.0f}"]
         name = f"{angle} (the scene)" if angle == SCENE_ANGLE else f"{angle}"
-        lines.append(f"| {name} | {status_text(summary, rows)} | " + " | ".join(cells) + " |")
+        lines.append(f"| {name} | " + " | ".join(closing_cells(summary, rows)) + " |")
     (ROOT / "doc" / "valve-2d-closing.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -33,11 +33,11 @@ POSITION_UPDATE_BDF2 = '''  # The leaflets move by BDF2 positions (doc/coupling.
 '''
 
 
-def sinus_map():
+def sinus_map(depth=SINUS_DEPTH):
     """The straight channel [x0, x1] x [-r, r] mapped onto the channel with sinuses: y scaled by
     1 + b(x) / r, with the bulge b = depth sin^2(pi x / length) between annulus and junction."""
     return (f"x; y * (1 + ((x > 0 && x < {SINUS_LENGTH}) ? "
-            f"{SINUS_DEPTH}*sin(pi*x/{SINUS_LENGTH})^2 : 0) / {HALF_WIDTH})")
+            f"{depth:g}*sin(pi*x/{SINUS_LENGTH})^2 : 0) / {HALF_WIDTH})")
 
 
 def rotated(v, angle):
@@ -117,7 +117,7 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
                    leaflet_modulus=100, leaflet_viscosity=10, tether=2000, stop=5000, stop_damping=3, tip_y=0.0, open_degrees=25,
                    thickness=LEAFLET_THICKNESS, source_resistance=0.05, output_interval=800, description="2D aortic valve",
                    band_level=0, point_density=2, grad_div=10, coupling_points="quadrature", leaflet_refinement=1,
-                   position_update="BDF2"):
+                   position_update="BDF2", sinus_depth=SINUS_DEPTH, outlet_x=CHANNEL[1]):
     """spacing: the fluid cells' size in the straight channel (Q2 nodes half that apart);
     tip_y: the closed tips' centres are at (TIP_X, +-tip_y); open_degrees: the leaflets are
     meshed swung open by this angle about their hinges, and stopped in the closed position;
@@ -127,10 +127,12 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
     coupling_points: quadrature or nodes (Coupling/Part/Coupling points); leaflet_refinement:
     the leaflets get this many times more cells along their length; position_update: midpoint or
     BDF2 (Coupling/Position update; the studies run before BDF2 existed pin midpoint, which
-    writes no entry, so that their scenes are the ones their reports were measured on)."""
+    writes no entry, so that their scenes are the ones their reports were measured on);
+    sinus_depth: how far the sinuses bulge beyond the annulus' radius (cm); outlet_x: where the
+    channel ends downstream (cm)."""
     assert position_update in ("midpoint", "BDF2"), f"position_update: midpoint or BDF2, not {position_update}"
     open_angle = math.radians(open_degrees)
-    nx = round((CHANNEL[1] - CHANNEL[0]) / spacing)
+    nx = round((outlet_x - CHANNEL[0]) / spacing)
     ny = round(2 * HALF_WIDTH / spacing)
     r = EFFECTIVE_DEPTH
     leaflet_cells = max(4, round(1.4 / spacing)) * leaflet_refinement
@@ -145,7 +147,7 @@ def valve_2d_scene(spacing=0.2, time_step=2.5e-5, end_time=2.4, kernel="IB_4", o
 # through the source resistance and loaded by the three-element Windkessel, for several cardiac
 # cycles. Written by bench/scenes/valve_2d_scene.py (edit that, not this file).
 #
-# Geometry (cm, flow along +x): a channel of diameter {2 * HALF_WIDTH} with sinuses {SINUS_DEPTH} cm deep from
+# Geometry (cm, flow along +x): a channel of diameter {2 * HALF_WIDTH} with sinuses {sinus_depth:g} cm deep from
 # the annulus (x = 0) to the sinotubular junction (x = {SINUS_LENGTH}). Unlike the 3D model, its walls
 # are the fluid mesh's no-slip boundary, not an immersed tethered wall: in 2D an immersed wall
 # leaves fluid pockets between wall and box that connect the two sides of the valve through
@@ -226,8 +228,8 @@ subsection Fluid
     # Cells of {spacing:g} cm in the straight channel (Q2 nodes {spacing / 2:g} cm apart), stretched
     # across the sinuses. colorize: 0 the inlet, 1 the outlet, 2 and 3 the walls.
     set Generator           = subdivided_hyper_rectangle
-    set Generator arguments = {nx}, {ny} : {CHANNEL[0]}, {-HALF_WIDTH} : {CHANNEL[1]}, {HALF_WIDTH} : true
-    set Transformation      = {sinus_map()}
+    set Generator arguments = {nx}, {ny} : {CHANNEL[0]}, {-HALF_WIDTH} : {outlet_x:g}, {HALF_WIDTH} : true
+    set Transformation      = {sinus_map(sinus_depth)}
   end
   subsection Boundary conditions
     set Boundary ids = 0, 1, 2, 3
