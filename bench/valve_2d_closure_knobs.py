@@ -30,10 +30,11 @@ if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",), values={"--jobs": int})
 from valve_2d_closing import CLOSING_DEFINITIONS, CLOSING_HEADER, END, closing_cells, column  # noqa: E402
 from valve_2d_designs import run_all, run_scene  # noqa: E402
-from valve_2d_scene import valve_2d_scene  # noqa: E402
+from valve_2d_scene import EFFECTIVE_DEPTH, valve_2d_scene  # noqa: E402
 
 WORK = ROOT / "output" / "bench_valve_2d_closure_knobs"
 OUTPUT_INTERVAL = 80  # steps of 2.5e-5 s
+PLOT_WINDOW = (0.15, 0.4)  # s: the ejection's second half, the reversal and the closure
 KNOBS = [  # tag, what, valve_2d_scene arguments (the rest as prm/valve_2d.prm)
     ("scene", "the scene: c = 100 kPa, 0.2 cm thick, 10 P, sinuses 0.5 cm deep", dict()),
     ("c200", "leaflets c = 200 kPa", dict(leaflet_modulus=200)),
@@ -86,6 +87,28 @@ def opening_cells(folder, rows):
     return [f"{widest:.2f}", f"{at_reversal:.2f}", f"{100 * at_reversal / widest:.0f} %"]
 
 
+def plot(results, file_name):
+    """The valve's opening and the outlet flow against time around the closure, one line per run."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figure, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(8, 7))
+    for (tag, what, _), _, rows in results:
+        t, w = openings(WORK / tag)
+        top.plot(t, w, label=what, lw=2.5 if tag == "scene" else 1)
+        bottom.plot(column(rows, "time"), [q * EFFECTIVE_DEPTH for q in column(rows, "Q_out")], lw=2.5 if tag == "scene" else 1)
+    top.set_ylabel("opening (cm)")
+    top.legend(fontsize=7)
+    bottom.axhline(0, color="k", lw=0.5)
+    bottom.set_ylabel("outlet flow (ml/s)")
+    bottom.set_xlabel("t (s)")
+    bottom.set_xlim(*PLOT_WINDOW)
+    bottom.set_ylim(-250, 500)
+    top.set_title("2D valve: the opening left at the flow's reversal sets the closing volume")
+    figure.tight_layout()
+    figure.savefig(file_name, dpi=110)
+
+
 def main():
     results = run_all(WORK, run, KNOBS)
     lines = ["# The 2D valve: what makes it close sooner", "",
@@ -98,6 +121,8 @@ def main():
              "|---" * 12 + "|"]
     for (tag, what, _), summary, rows in results:
         lines.append(f"| {what} | " + " | ".join(closing_cells(summary, rows) + opening_cells(WORK / tag, rows)) + " |")
+    plot(results, ROOT / "doc" / "valve-2d-closure-knobs.png")
+    lines += ["", "![opening and outlet flow around the closure](valve-2d-closure-knobs.png)"]
     (ROOT / "doc" / "valve-2d-closure-knobs.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
