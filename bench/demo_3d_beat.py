@@ -20,7 +20,7 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
                           [--leaflet-kernel IB_3] [--leaflet-points quadrature] [--leaflet-opening 0.15]
                           [--extend-from 0.08] [--leaflet-matrix 100] [--commissure-grading 0.9]
                           [--wall-tether-damping 1] [--wall-damping-from 0.11]
-                          [--position-update BDF2] [--position-update-from 0.11]
+                          [--position-update BDF2] [--position-update-from 0.11] [--earlier-dt 2.5e-4]
                           (from the repository root, after scripts/run-demo built the model)
 
 --grid N: n x n x 2n Q2 cells, N = 8 (the demo's, if not given), 12 or 16, with the leaflets
@@ -46,7 +46,9 @@ sqrt(kappa / rho), and grow after 0.1 s in every undamped run (doc/results.md).
 (doc/coupling.md); --position-update-from T: from T, as --wall-damping-from. --extend-from T: the run resumes from the end of the same run to
 --end T (this bench's folder for that end, which must have completed: a run writes a checkpoint
 at its end) and goes on to --end; its time series holds the whole run, and the wall time is both
-parts'. --reuse: a run of the same settings
+parts'. --earlier-dt DT0: with --extend-from, the run to T was made with the step DT0 and this one
+goes on with --dt (the ejection at a larger step, the closure at the one that closes the valve;
+the first step after the change is BDF1). --reuse: a run of the same settings
 that finished (or that the stability guard stopped) is read instead of run again.
 Per step with the nodes, alone on this machine's 2 cores (doc/performance.md): 0.59 s at n = 8,
 1.50 s at n = 12, 2.83 s at n = 16 (0.05-0.42 s at n = 8: about 36 minutes).
@@ -69,7 +71,7 @@ if __name__ == "__main__":
                           "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
                           "--leaflet-opening": float, "--extend-from": float, "--leaflet-matrix": float,
                           "--commissure-grading": float, "--wall-tether-damping": float, "--wall-damping-from": float,
-                          "--position-update": ("BDF2",), "--position-update-from": float})
+                          "--position-update": ("BDF2",), "--position-update-from": float, "--earlier-dt": float})
 import demo_3d_accuracy as study  # noqa: E402
 from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
 
@@ -86,6 +88,7 @@ WALL_DAMPING = option_value("--wall-tether-damping", float)  # kPa s/cm^2; the s
 WALL_DAMPING_FROM = option_value("--wall-damping-from", float)  # s; the run's start if not given
 POSITION_UPDATE = option_value("--position-update", ("BDF2",))  # the scene's: midpoint
 POSITION_UPDATE_FROM = option_value("--position-update-from", float)  # s; the run's start if not given
+EARLIER_DT = option_value("--earlier-dt", float)  # s: the step of the run extended from; --dt if not given
 if not 0 <= OPENING <= 0.8:
     sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
              "Leaflets/Free edge opening; 0 or none: meshed closed)")
@@ -97,25 +100,31 @@ LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 
 
-def suffix(end, damped=True, bdf2=True):
-    """The options' tag of the output folder and report for a run to `end` (without the wall's
-    damping unless damped, without the BDF2 positions unless bdf2)."""
+def suffix(end, damped=True, bdf2=True, dt=None, earlier=True):
+    """The options' tag of the output folder and report for a run to `end` with the step dt (--dt
+    if None; without the wall's damping unless damped, without the BDF2 positions unless bdf2,
+    without the step of the part it extends unless earlier)."""
+    dt = DT if dt is None else dt
     damping = (f"_wall_damping{WALL_DAMPING:g}" + (f"_from{WALL_DAMPING_FROM:g}" if WALL_DAMPING_FROM is not None else "")
                if damped and WALL_DAMPING is not None else "")
     damping += ("_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
                 if bdf2 and POSITION_UPDATE else "")
+    damping += f"_dt{EARLIER_DT:g}_to{EXTEND_FROM:g}" if earlier and EARLIER_DT is not None else ""
     return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
-            + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{DT:g}" if DT != LOADED_LEAFLET_STEPS[GRID] else "")
+            + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{dt:g}" if dt != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
             + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "") + (f"_open{OPENING:g}" if OPENING else "")
             + (f"_c1_{MATRIX:g}" if MATRIX is not None else "") + (f"_grading{GRADING:g}" if GRADING is not None else "")
             + damping)
 
 
+EXTEND_FROM = option_value("--extend-from", float)
+if EARLIER_DT is not None and EXTEND_FROM is None:
+    sys.exit(f"bench/demo_3d_beat.py --earlier-dt {EARLIER_DT:g}: give it with --extend-from, the time the run "
+             "made with that step ended")
 SUFFIX = suffix(END)
 WORK = study.ROOT / "output" / ("bench_demo_3d_beat" + SUFFIX)
 DOC = "demo-3d-beat" + SUFFIX.replace("_", "-")
-EXTEND_FROM = option_value("--extend-from", float)
 if EXTEND_FROM is not None and not 0.05 < EXTEND_FROM < END:
     sys.exit(f"bench/demo_3d_beat.py --extend-from {EXTEND_FROM:g}: expected a time between the start 0.05 and --end {END:g}")
 if WALL_DAMPING_FROM is not None and (WALL_DAMPING is None or EXTEND_FROM is None or WALL_DAMPING_FROM > EXTEND_FROM):
@@ -270,6 +279,7 @@ def report(summary, beats):
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
              f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step)"
              + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there"
+                + (f" at dt {EARLIER_DT:g} s" if EARLIER_DT is not None else "")
                 + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "")
                 + (" with the midpoint positions" if EXTEND_FROM == POSITION_UPDATE_FROM else "") + " (its checkpoint), the wall time "
                 "both parts'." if EXTEND_FROM is not None else "."), ""]
@@ -363,10 +373,13 @@ def main():
     name = study.tag(GRID, DT)
     restart, earlier_wall = None, 0
     if EXTEND_FROM is not None:
+        earlier_dt = DT if EARLIER_DT is None else EARLIER_DT
         earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM, damped=EXTEND_FROM != WALL_DAMPING_FROM,
-                                                                     bdf2=EXTEND_FROM != POSITION_UPDATE_FROM))
+                                                                     bdf2=EXTEND_FROM != POSITION_UPDATE_FROM,
+                                                                     dt=earlier_dt, earlier=False))
         restart, earlier_wall = earlier_part("bench/demo_3d_beat.py", EXTEND_FROM, earlier_work, WORK, name,
-                                             rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)))
+                                             rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)),
+                                             earlier_name=study.tag(GRID, earlier_dt))
     summary, _, rows = study.run_scene(text, WORK, name, restart)
     if EXTEND_FROM is not None:
         summary = dict(summary, wall_time=record_total_wall_time(WORK / name, summary, earlier_wall))

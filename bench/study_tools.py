@@ -193,23 +193,24 @@ def whole_beats(start, end, cycle):
     return list(zip([start] + onsets[:-1], onsets))
 
 
-def earlier_part(bench, extend_from, earlier_work, work, name, rerun):
-    """For a bench's --extend-from T: the run earlier_work/name to T must have completed (a run
-    writes a checkpoint at its end), else the bench exits with a message that says so. Returns the
-    checkpoint to resume from, in a copy of that run at work/name (None unless rerun: a --reuse of
-    the extended run reads it as it is), and the wall time of the parts before (the run's, or the
-    total of the runs it extends itself)."""
-    summary_file = earlier_work / name / "summary.json"
+def earlier_part(bench, extend_from, earlier_work, work, name, rerun, earlier_name=None):
+    """For a bench's --extend-from T: the run earlier_work/earlier_name (name if None) to T must
+    have completed (a run writes a checkpoint at its end), else the bench exits with a message that
+    says so. Returns the checkpoint to resume from, in a copy of that run at work/name (None unless
+    rerun: a --reuse of the extended run reads it as it is), and the wall time of the parts before
+    (the run's, or the total of the runs it extends itself)."""
+    earlier = earlier_work / (earlier_name or name)
+    summary_file = earlier / "summary.json"
     summary = json.loads(summary_file.read_text()) if summary_file.exists() else {"status": "missing"}
     if summary["status"] != "completed" or not summary.get("latest_checkpoint"):
-        sys.exit(f"{bench} --extend-from {extend_from:g}: {earlier_work / name} holds no completed run "
+        sys.exit(f"{bench} --extend-from {extend_from:g}: {earlier} holds no completed run "
                  f"(status: {summary['status']}); run the bench with --end {extend_from:g} first")
-    total = earlier_work / name / "total_wall_time.txt"
+    total = earlier / "total_wall_time.txt"
     earlier_wall = float(total.read_text()) if total.exists() else summary["wall_time"]
     if not rerun:
         return None, earlier_wall
     shutil.rmtree(work / name, ignore_errors=True)
-    shutil.copytree(earlier_work / name, work / name)
+    shutil.copytree(earlier, work / name)
     return work / name / "checkpoints" / Path(summary["latest_checkpoint"]).name, earlier_wall
 
 
