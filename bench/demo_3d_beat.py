@@ -73,7 +73,7 @@ if __name__ == "__main__":
                           "--commissure-grading": float, "--wall-tether-damping": float, "--wall-damping-from": float,
                           "--position-update": ("BDF2",), "--position-update-from": float, "--earlier-dt": float})
 import demo_3d_accuracy as study  # noqa: E402
-from leaflet_sweep import leaflet_shape, leaflet_sweep, window_leaks, window_table  # noqa: E402
+from leaflet_sweep import leaflet_outputs, leaflet_shape, leaflet_sweep, output_time, window_leaks, window_table  # noqa: E402
 
 GRID = int(option_value("--grid", tuple(map(str, LOADED_LEAFLET_STEPS)), "8"))  # the demo's: 8
 END = option_value("--end", float, 0.42)
@@ -223,7 +223,8 @@ def analyse(rows, folder, density, beat_end):
     # The volume through the inlet between two times (+ backward), trapezoidal as flow_volumes.
     backflow_volume = lambda a, b: -sum(0.5 * (q[i] + q[i - 1]) * (t[i] - t[i - 1])
                                         for i in range(1, len(t)) if a + 1e-9 < t[i] <= b + 1e-9)
-    outputs = np.arange(t[0], t[-1] + 1e-9, WINDOW)  # the fields' times
+    # The fields' times: every WINDOW, or off that grid after a change of step (--earlier-dt).
+    outputs = np.array([time for time, _ in leaflet_outputs(folder, 1) if t[0] - 1e-9 <= time <= t[-1] + 1e-9])
     series = {name: column(rows, name) for name in ("wall_elastic_energy", "max_velocity")}
     at = lambda name, time: float(np.interp(time, t, series[name]))
     result["opening"] = opening_windows(folder, outputs, t, lv - aortic, backflow_volume, density, at)
@@ -256,7 +257,7 @@ def analyse(rows, folder, density, beat_end):
     result["windows"] = window_leaks(folder, bounds, backflow_volume, lambda time: np.interp(time, t, aortic - lv))
     after = [w for w in result["windows"] if w["t0"] >= closure - 1e-9]
     if after:
-        result.update(leak_after=sum(w["leak"] for w in after) * WINDOW, after_from=after[0]["t0"],
+        result.update(leak_after=sum(w["leak"] * (w["t1"] - w["t0"]) for w in after), after_from=after[0]["t0"],
                       end_leak_rate=np.mean([w["leak"] for w in after[-LAST_WINDOWS:]]))
     return result
 
@@ -317,7 +318,7 @@ def report(summary, beats):
         row("flow reverses, valve closed (backflow under a fifth of its peak)", lambda r: f"{r['reversal']:.4f} s, {r['closure']:.4f} s", "closing")
         row("closing volume (ml)", lambda r: f"{r['closing']:.3f}", "closing")
         row("of it, between the leaflets' outputs (s): backflow / the leaflets' own sweep (ml)",
-            lambda r: f"{r['closing_sweep']['t0']:.2f}-{r['closing_sweep']['t1']:.2f}: "
+            lambda r: f"{output_time(r['closing_sweep']['t0'])}-{output_time(r['closing_sweep']['t1'])}: "
                       f"{r['closing_sweep']['backflow']:.3f} / {r['closing_sweep']['leaflets']:.3f}", "closing_sweep")
     else:
         row("closing volume", lambda r: "no end of the ejection, reversal and closure in the run")
@@ -355,7 +356,7 @@ def report(summary, beats):
                       "| window (s) | flow (ml/s) | pressure drop (mmHg) | effective orifice area (cm^2) | free radius (cm) | free disc (cm^2) "
                       "| highest point (cm) | fibre stretch, 99th percentile | largest von Mises (kPa) | wall energy (erg) | largest speed (cm/s) |",
                       "|---|---|---|---|---|---|---|---|---|---|---|"]
-            lines += [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['flow']:.1f} | {w['drop']:.1f} | "
+            lines += [f"| {output_time(w['t0'])}-{output_time(w['t1'])} | {w['flow']:.1f} | {w['drop']:.1f} | "
                       + (f"{w['area']:.2f}" if w["area"] is not None else "") + f" | {w['free_radius']:.2f} | {w['disc']:.2f} | {w['top']:.2f} | {w['stretch']:.3f} | {w['von_mises']:.0f} | {w['wall_energy']:.0f} | {w['speed']:.0f} |"
                       for w in r["opening"]]
         if r.get("windows"):

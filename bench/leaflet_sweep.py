@@ -98,7 +98,13 @@ WINDOW_TABLE_HEADER = ["| window (s) | aortic - LV pressure, mid-window (mmHg) |
                        "|---|---|---|---|---|---|"]
 
 
+def output_time(time):
+    """An output's time for a table: to 10 ms (the benches' output grid) or, off it (after a
+    change of step, say), to 1 ms."""
+    return f"{time:.2f}" if abs(time - round(time, 2)) < 1e-9 else f"{time:.3f}"
+
+
 def window_table(rows):
     """window_leaks' rows as a markdown table (its header WINDOW_TABLE_HEADER first)."""
-    return WINDOW_TABLE_HEADER + [f"| {w['t0']:.2f}-{w['t1']:.2f} | {w['dp']:.1f} | {w['backflow']:.2f} | {w['leaflets']:.2f} | "
+    return WINDOW_TABLE_HEADER + [f"| {output_time(w['t0'])}-{output_time(w['t1'])} | {w['dp']:.1f} | {w['backflow']:.2f} | {w['leaflets']:.2f} | "
                                   f"{w['rough']:.2f} | {w['leak']:.2f} |" for w in rows]
