@@ -3,7 +3,6 @@ two of them (by their LV-facing faces, bench/surface_volume.py, and by the rough
 benches before), the leak windows that follow from it, and how far the leaflets have parted from
 the axis. Shared by bench/demo_3d_sealing.py and bench/demo_3d_beat.py."""
 import functools
-import re
 
 import numpy as np
 from scipy.spatial import ConvexHull
@@ -17,8 +16,7 @@ LEAFLETS = (1, 2, 3)
 
 def leaflet_outputs(folder, k):
     """leaflet-k's outputs in a run's folder: (time, file name) from its .pvd."""
-    pvd = (folder / f"leaflet-{k}.pvd").read_text()
-    return [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
+    return vtu.outputs(folder, f"leaflet-{k}")
 
 
 def leaflet_shape(folder, time):

@@ -15,7 +15,6 @@ the others that could make the leaflets start closing before the reversal: stiff
 same columns as valve_2d_closing.py; the scene is the reference row. About 7 minutes per run on
 one core.
 """
-import re
 import sys
 from pathlib import Path
 
@@ -56,29 +55,24 @@ def run(knob):
     return (knob, *run_scene(WORK, tag, text))
 
 
-def leaflet_outputs(folder, part):
-    """(time, piece pattern) of each field output of @p part, from its .pvd."""
-    pvd = (folder / f"{part}.pvd").read_text()
-    return [(float(t), str(folder / f.replace(".pvtu", ".*.vtu")))
-            for t, f in re.findall(r'timestep="([^"]+)".*?file="([^"]+)"', pvd)]
-
-
 def openings(folder):
     """The valve's opening at each field output: the gap between the leaflets' deformed shapes
     across the axis (the upper leaflet's lowest point minus the lower's highest; negative when
     the closed tips overlap), in cm. Returns (times, widths)."""
     times, widths = [], []
-    for (t, upper), (_, lower) in zip(leaflet_outputs(folder, "leaflet-upper"), leaflet_outputs(folder, "leaflet-lower")):
-        a, b = vtu.read(upper), vtu.read(lower)
+    pieces = lambda name: str(folder / name.replace(".pvtu", ".*.vtu"))
+    for (t, upper), (_, lower) in zip(vtu.outputs(folder, "leaflet-upper"), vtu.outputs(folder, "leaflet-lower")):
+        a, b = vtu.read(pieces(upper)), vtu.read(pieces(lower))
         times.append(t)
         widths.append((a["points"][:, 1] + a["displacement"][:, 1]).min() - (b["points"][:, 1] + b["displacement"][:, 1]).max())
     return np.array(times), np.array(widths)
 
 
-def opening_cells(folder, rows):
-    """The widest opening in systole and the opening at the flow's reversal (interpolated between
-    outputs), in cm, and the second as a share of the first."""
-    t, w = openings(folder)
+def opening_cells(opening, rows):
+    """From a run's openings (times, widths) and time series: the widest opening in systole and the
+    opening at the flow's reversal (interpolated between outputs), in cm, and the second as a share
+    of the first."""
+    t, w = opening
     closing = closing_volume(column(rows, "time"), column(rows, "Q_out"), column(rows, "dt"))
     if closing is None:
         return ["-", "-", "-"]
@@ -87,14 +81,15 @@ def opening_cells(folder, rows):
     return [f"{widest:.2f}", f"{at_reversal:.2f}", f"{100 * at_reversal / widest:.0f} %"]
 
 
-def plot(results, file_name):
-    """The valve's opening and the outlet flow against time around the closure, one line per run."""
+def plot(results, opening, file_name):
+    """The valve's opening (opening[tag]: times, widths) and the outlet flow against time around
+    the closure, one line per run."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     figure, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(8, 7))
     for (tag, what, _), _, rows in results:
-        t, w = openings(WORK / tag)
+        t, w = opening[tag]
         top.plot(t, w, label=what, lw=2.5 if tag == "scene" else 1)
         bottom.plot(column(rows, "time"), [q * EFFECTIVE_DEPTH for q in column(rows, "Q_out")], lw=2.5 if tag == "scene" else 1)
     top.set_ylabel("opening (cm)")
@@ -111,6 +106,7 @@ def plot(results, file_name):
 
 def main():
     results = run_all(WORK, run, KNOBS)
+    opening = {tag: openings(WORK / tag) for (tag, _, _), _, _ in results}  # every output read once
     lines = ["# The 2D valve: what makes it close sooner", "",
              "`bench/valve_2d_closure_knobs.py`: `prm/valve_2d.prm`'s scene (dt 2.5e-5 s, cells of 0.2 cm, IB_4, BDF2 "
              "positions, leaflets meshed 25 degrees open, grad-div 10) with one property changed per run, t = 0 to "
@@ -120,8 +116,8 @@ def main():
              "| run | " + CLOSING_HEADER + " | widest opening (cm) | opening at the reversal (cm) | share |",
              "|---" * 12 + "|"]
     for (tag, what, _), summary, rows in results:
-        lines.append(f"| {what} | " + " | ".join(closing_cells(summary, rows) + opening_cells(WORK / tag, rows)) + " |")
-    plot(results, ROOT / "doc" / "valve-2d-closure-knobs.png")
+        lines.append(f"| {what} | " + " | ".join(closing_cells(summary, rows) + opening_cells(opening[tag], rows)) + " |")
+    plot(results, opening, ROOT / "doc" / "valve-2d-closure-knobs.png")
     lines += ["", "![opening and outlet flow around the closure](valve-2d-closure-knobs.png)"]
     (ROOT / "doc" / "valve-2d-closure-knobs.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))

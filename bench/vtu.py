@@ -28,6 +28,12 @@ def _decode(text, dtype):
     return np.frombuffer(raw, dtype=dtype)
 
 
+def outputs(folder, part):
+    """(time, .pvtu file name) of each output of @p part in a run's folder, from its .pvd."""
+    pvd = (folder / f"{part}.pvd").read_text()
+    return [(float(t), name) for t, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
+
+
 def read_piece(file_name):
     text = open(file_name).read()
     arrays = {}
