@@ -48,7 +48,10 @@ sqrt(kappa / rho), and grow after 0.1 s in every undamped run (doc/results.md).
 at its end) and goes on to --end; its time series holds the whole run, and the wall time is both
 parts'. --earlier-dt DT0: with --extend-from, the run to T was made with the step DT0 and this one
 goes on with --dt (the ejection at a larger step, the closure at the one that closes the valve;
-the first step after the change is BDF1). --reuse: a run of the same settings
+the first step after the change is BDF1). A run of several steps extends such a run in turn:
+--extend-from T1,T2 --earlier-dt DT1,DT2 resumes at T2 the run made at DT2 from T1 on, which
+itself resumed at T1 the run made at DT1 (e.g. the ejection at 2.5e-4 s to 0.3 s, the closure
+at 1.25e-4 s to 0.45 s, the diastole at 2.5e-4 s again). --reuse: a run of the same settings
 that finished (or that the stability guard stopped) is read instead of run again.
 Per step with the nodes, alone on this machine's 2 cores (doc/performance.md): 0.59 s at n = 8,
 1.50 s at n = 12, 2.83 s at n = 16 (0.05-0.42 s at n = 8: about 36 minutes).
@@ -63,15 +66,15 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from study_tools import (check_options, closing_volume, earlier_part, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS, MMHG,  # noqa: E402
-                         option_value, record_total_wall_time, whole_beats, with_grad_div, with_leaflets_at_quadrature,
+                         numbers, option_value, record_total_wall_time, whole_beats, with_grad_div, with_leaflets_at_quadrature,
                          with_position_update, write_keeping_notes)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
                           "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
-                          "--leaflet-opening": float, "--extend-from": float, "--leaflet-matrix": float,
+                          "--leaflet-opening": float, "--extend-from": numbers(float), "--leaflet-matrix": float,
                           "--commissure-grading": float, "--wall-tether-damping": float, "--wall-damping-from": float,
-                          "--position-update": ("BDF2",), "--position-update-from": float, "--earlier-dt": float})
+                          "--position-update": ("BDF2",), "--position-update-from": float, "--earlier-dt": numbers(float)})
 import demo_3d_accuracy as study  # noqa: E402
 from leaflet_sweep import leaflet_outputs, leaflet_shape, leaflet_sweep, output_time, window_leaks, window_table  # noqa: E402
 
@@ -88,7 +91,8 @@ WALL_DAMPING = option_value("--wall-tether-damping", float)  # kPa s/cm^2; the s
 WALL_DAMPING_FROM = option_value("--wall-damping-from", float)  # s; the run's start if not given
 POSITION_UPDATE = option_value("--position-update", ("BDF2",))  # the scene's: midpoint
 POSITION_UPDATE_FROM = option_value("--position-update-from", float)  # s; the run's start if not given
-EARLIER_DT = option_value("--earlier-dt", float)  # s: the step of the run extended from; --dt if not given
+# s: the steps of the runs extended from, one for each time of --extend-from; --dt if not given
+EARLIER_DTS = option_value("--earlier-dt", numbers(float))
 if not 0 <= OPENING <= 0.8:
     sys.exit(f"bench/demo_3d_beat.py: --leaflet-opening {OPENING:g}: give a fraction in (0, 0.8] (the model's "
              "Leaflets/Free edge opening; 0 or none: meshed closed)")
@@ -100,16 +104,16 @@ LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 
 
-def suffix(end, damped=True, bdf2=True, dt=None, earlier=True):
+def suffix(end, damped=True, bdf2=True, dt=None, earlier=None):
     """The options' tag of the output folder and report for a run to `end` with the step dt (--dt
     if None; without the wall's damping unless damped, without the BDF2 positions unless bdf2,
-    without the step of the part it extends unless earlier)."""
+    with the steps of the first `earlier` parts it extends (all if None))."""
     dt = DT if dt is None else dt
     damping = (f"_wall_damping{WALL_DAMPING:g}" + (f"_from{WALL_DAMPING_FROM:g}" if WALL_DAMPING_FROM is not None else "")
                if damped and WALL_DAMPING is not None else "")
     damping += ("_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
                 if bdf2 and POSITION_UPDATE else "")
-    damping += f"_dt{EARLIER_DT:g}_to{EXTEND_FROM:g}" if earlier and EARLIER_DT is not None else ""
+    damping += "".join(f"_dt{d:g}_to{t:g}" for d, t in list(zip(EARLIER_DTS or (), EXTEND_CHAIN))[:earlier])
     return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{dt:g}" if dt != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
@@ -118,10 +122,17 @@ def suffix(end, damped=True, bdf2=True, dt=None, earlier=True):
             + damping)
 
 
-EXTEND_FROM = option_value("--extend-from", float)
-if EARLIER_DT is not None and EXTEND_FROM is None:
-    sys.exit(f"bench/demo_3d_beat.py --earlier-dt {EARLIER_DT:g}: give it with --extend-from, the time the run "
-             "made with that step ended")
+EXTEND_CHAIN = option_value("--extend-from", numbers(float), [])  # s: where each earlier part ended
+EXTEND_FROM = EXTEND_CHAIN[-1] if EXTEND_CHAIN else None  # the one this run resumes from
+if EARLIER_DTS is not None and len(EARLIER_DTS) != len(EXTEND_CHAIN):
+    sys.exit(f"bench/demo_3d_beat.py --earlier-dt {','.join(f'{d:g}' for d in EARLIER_DTS)}: give one step for each "
+             f"time of --extend-from (the time the run made with that step ended; {len(EXTEND_CHAIN)} given)")
+if len(EXTEND_CHAIN) > 1 and EARLIER_DTS is None:
+    sys.exit(f"bench/demo_3d_beat.py --extend-from {','.join(f'{t:g}' for t in EXTEND_CHAIN)}: several parts need "
+             "--earlier-dt, the step of each")
+if any(a >= b for a, b in zip(EXTEND_CHAIN, EXTEND_CHAIN[1:])):
+    sys.exit(f"bench/demo_3d_beat.py --extend-from {','.join(f'{t:g}' for t in EXTEND_CHAIN)}: expected the times "
+             "in increasing order, one for each part's end")
 SUFFIX = suffix(END)
 WORK = study.ROOT / "output" / ("bench_demo_3d_beat" + SUFFIX)
 DOC = "demo-3d-beat" + SUFFIX.replace("_", "-")
@@ -280,7 +291,9 @@ def report(summary, beats):
              f"fields every {WINDOW * 1000:.0f} ms, 2 ranks, alone on the machine of doc/performance.md: "
              f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step)"
              + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there"
-                + (f" at dt {EARLIER_DT:g} s" if EARLIER_DT is not None else "")
+                + (f" at dt {EARLIER_DTS[-1]:g} s" if EARLIER_DTS else "")
+                + "".join(f", itself resumed at {t:g} s from a run at dt {d:g} s"
+                          for d, t in reversed(list(zip(EARLIER_DTS or (), EXTEND_CHAIN))[:-1]))
                 + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "")
                 + (" with the midpoint positions" if EXTEND_FROM == POSITION_UPDATE_FROM else "") + " (its checkpoint), the wall time "
                 "both parts'." if EXTEND_FROM is not None else "."), ""]
@@ -374,10 +387,10 @@ def main():
     name = study.tag(GRID, DT)
     restart, earlier_wall = None, 0
     if EXTEND_FROM is not None:
-        earlier_dt = DT if EARLIER_DT is None else EARLIER_DT
+        earlier_dt = DT if EARLIER_DTS is None else EARLIER_DTS[-1]
         earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM, damped=EXTEND_FROM != WALL_DAMPING_FROM,
                                                                      bdf2=EXTEND_FROM != POSITION_UPDATE_FROM,
-                                                                     dt=earlier_dt, earlier=False))
+                                                                     dt=earlier_dt, earlier=len(EXTEND_CHAIN) - 1))
         restart, earlier_wall = earlier_part("bench/demo_3d_beat.py", EXTEND_FROM, earlier_work, WORK, name,
                                              rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)),
                                              earlier_name=study.tag(GRID, earlier_dt))
