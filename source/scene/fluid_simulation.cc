@@ -732,8 +732,10 @@ namespace valsalva
                 const auto d = record_step(step, info.iterations, elapsed() - step_start);
 
                 const bool last = step == n_steps;
+                // Counted from the time origin, so that after a restart with a new step the
+                // fields fall every interval * dt from there, not off that grid.
                 if (last || (scene_parameters_.field_output_interval > 0 &&
-                             step % scene_parameters_.field_output_interval == 0))
+                             (step - time_origin_step_) % scene_parameters_.field_output_interval == 0))
                   write_fields(step);
                 // From here on the mesh may change: a failure can no longer be undone in memory.
                 last_good.valid        = false;

@@ -70,7 +70,8 @@ namespace valsalva
     prm.declare_entry("Field output interval",
                       "10",
                       Patterns::Integer(0),
-                      "Write fluid fields every this many steps (0: only the first and last).");
+                      "Write fluid fields every this many steps (0: only the first and last), counted from Start "
+                      "time, or from the restart that changed Time stepping/Time step.");
     prm.declare_entry("Progress interval", "10", Patterns::Integer(1), "Print a progress line every this many steps.");
     prm.leave_subsection();
   }

@@ -14,11 +14,16 @@
 // step back (chi^{n-1}): a checkpoint that lost them would restart with a first-order step and
 // the restarted series would differ from step 4 on. A restart with a new time step must not use
 // chi^{n-1} (taken with the old step; the fluid's first step is BDF1 then too): it must equal,
-// bit for bit, a restart from the same checkpoint with chi^{n-1} removed.
+// bit for bit, a restart from the same checkpoint with chi^{n-1} removed. Its fields must fall
+// every Field output interval (2) of the new steps counted from the restart (0.75 ms): at 1, 1.25
+// and 1.5 ms, not at the steps' numbers counted from the start (0.875, 1.125, 1.375 ms).
 // The scene (checkpoint_scene.h) has a refined mesh, immersed tethered parts and circulation
 // models; N = 3 steps of 0.25 ms, with a checkpoint every 3 steps: the checkpoint step is also a
 // refinement step, and the last step of the short run refines too.
 #include "checkpoint_scene.h"
+
+#include <algorithm>
+#include <cmath>
 
 using namespace valsalva::testing;
 
@@ -162,6 +167,16 @@ int main(int argc, char **argv)
   out() << "  the two identical bit for bit (chi^{n-1} of the old step not used): "
         << yes_no(series_without_wall_time("halved_bdf2/timeseries.csv") ==
                   series_without_wall_time("halved_without_previous_bdf2/timeseries.csv"))
+        << std::endl;
+  std::vector<double> halved_times;
+  for (const auto &time : pvd_times("halved_bdf2/fluid.pvd"))
+    if (std::stod(time) > 0.00075 + 1e-12)
+      halved_times.push_back(std::stod(time));
+  const std::vector<double> every_two_new_steps = {0.001, 0.00125, 0.0015};
+  out() << "  its fields every 2 new steps from the restart (1, 1.25, 1.5 ms): "
+        << yes_no(halved_times.size() == every_two_new_steps.size() &&
+                  std::equal(halved_times.begin(), halved_times.end(), every_two_new_steps.begin(),
+                             [](const double a, const double b) { return std::abs(a - b) < 1e-12; }))
         << std::endl;
 
   if (n_ranks == 2)
