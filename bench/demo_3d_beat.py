@@ -27,7 +27,8 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
 refined with the grid (bench/demo_3d_accuracy.py --leaflets-with-grid).
 --end T: the run's end (0.42 s if not given; the LV pressure falls below the aortic near 0.30 s). A run
 past the next systole's onset (0.8 s, the waveform's period) is analysed beat by beat, one column
-each: from the start to that onset, then every whole period it runs (--end 1.65: 0.8-1.6 s).
+each: from the start to that onset, then every whole period it runs (--end 1.65: 0.8-1.6 s), and
+the rest as a part beat if it is 0.1 s or longer (--end 1: 0.8-1 s, the opening and the ejection).
 --dt DT: the step (if not given, study_tools.LOADED_LEAFLET_STEPS: 1e-4, 6.25e-5 and 4e-5 s at
 n = 8, 12 and 16, below the loaded leaflets' step limit; 10 ms must be a whole number of steps). --grad-div G: Fluid/Grad-div
 stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' delta kernel instead
@@ -101,6 +102,7 @@ if abs(WINDOW / DT - round(WINDOW / DT)) > 1e-6 * WINDOW / DT:
     sys.exit(f"bench/demo_3d_beat.py --dt {DT:g}: the fields are written every {WINDOW * 1000:g} ms, which must be a "
              f"whole number of steps (e.g. --dt {WINDOW / (int(WINDOW / DT) + 1):g} or {WINDOW / max(1, int(WINDOW / DT)):g})")
 LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
+PART_BEAT = 0.1  # s: a run this far past its last systole's onset holds the next beat's opening and peak flow
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 
 
@@ -301,17 +303,23 @@ def report(summary, beats):
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
                   + summary.get("error", "").split("\n")[0].strip() + " The figures below are those up to there.", ""]
     whole = beats[0]["beat_end"] is not None
+    whole_ones = [r for r in beats if r["beat_end"] is not None]
+    part = beats[-1] if whole and beats[-1]["beat_end"] is None else None  # the next beat, to the run's end
     if whole:
-        ends = ", ".join(f"{r['beat_end']:g}" for r in beats)
-        lines += [("One beat: the figures below are to" if len(beats) == 1 else f"{len(beats)} beats: the figures below are per beat, to")
+        ends = ", ".join(f"{r['beat_end']:g}" for r in whole_ones)
+        lines += [("One beat: the figures below are to" if len(whole_ones) == 1 else f"{len(whole_ones)} beats: the figures below are per beat, to")
                   + f" {ends} s, the next systole's onset (the LV waveform's period)"
-                  + (f"; from there to {END:g} s the LV's contraction bulges the closed leaflets toward the aorta and "
+                  + (f"; the last column is the next beat from {part['start']:g} s to the run's end, {part['end']:g} s "
+                     f"(at least {PART_BEAT:g} s: its opening and ejection)." if part else
+                     f"; from there to {END:g} s the LV's contraction bulges the closed leaflets toward the aorta and "
                      "opens them again (the plot shows the whole run)." if END > beats[-1]["beat_end"] + 1e-9 else "."), ""]
     lines += [f"![pressures, flows and leaflet displacement]({DOC}.png)", ""]
     if len(beats) == 1:
         lines += ["| quantity | value |", "|---|---|"]
     else:
-        lines += ["| quantity | " + " | ".join(f"beat {k + 1}, {r['start']:g}-{r['beat_end']:g} s" for k, r in enumerate(beats)) + " |",
+        lines += ["| quantity | " + " | ".join(f"beat {k + 1}, {r['start']:g}-{r['beat_end']:g} s" if r["beat_end"] is not None
+                                               else f"beat {k + 1}, {r['start']:g}-{r['end']:g} s (part, to the run's end)"
+                                               for k, r in enumerate(beats)) + " |",
                   "|---|" + "---|" * len(beats)]
 
     def row(name, value, needs=None):
@@ -339,7 +347,7 @@ def report(summary, beats):
         row("leak after the closure (s: ml)", lambda r: f"{r['after_from']:.2f}-{r['end']:g}: {r['leak_after']:.3f}", "leak_after")
         row(f"leak rate, the last {LAST_WINDOWS} windows (ml/s)", lambda r: f"{r['end_leak_rate']:.2f}", "leak_after")
         if whole:
-            row("regurgitant volume: closing + leak to the next systole's onset (ml)",
+            row("regurgitant volume: closing + leak to the next systole's onset" + (" (the part beat: to the run's end)" if part else "") + " (ml)",
                 lambda r: f"{r['closing']:.3f} + {r['leak_after']:.3f} = **{r['closing'] + r['leak_after']:.2f}**", "leak_after")
         else:
             extrapolated = lambda r: r["end_leak_rate"] * (CLOSED_UNTIL - END)
@@ -407,10 +415,11 @@ def main():
     density = float(re.search(r"set Density *= *(\S+)", text).group(1))
     cycle = float(re.search(r"set Cycle duration *= *(\S+)", text).group(1))
     # Whole beats, each from one systole's onset (the LV waveform's period) to the next: after the
-    # last onset the LV's contraction bulges the closed leaflets and opens them, a beat not whole.
+    # last onset the LV's contraction bulges the closed leaflets and opens them, a beat not whole,
+    # reported as a part beat when the run goes on PART_BEAT past it.
     times = [float(r["time"]) for r in rows]
     beats = [analyse([r for r, time in zip(rows, times) if start - 1e-9 <= time <= (end if end is not None else np.inf) + 1e-9],
-                     WORK / name, density, end) for start, end in whole_beats(times[0], times[-1], cycle)]
+                     WORK / name, density, end) for start, end in whole_beats(times[0], times[-1], cycle, part_after=PART_BEAT)]
     lines = report(summary, beats)
     subprocess.run([str(study.ROOT / "scripts" / "plot-hemodynamics"), str(WORK / name),
                     str(study.ROOT / "doc" / f"{DOC}.png")], check=True)

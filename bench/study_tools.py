@@ -182,15 +182,17 @@ def closing_volume(t, q, dt, from_start=False):
     return None
 
 
-def whole_beats(start, end, cycle):
+def whole_beats(start, end, cycle, part_after=None):
     """The whole beats of a run from start to end under a waveform of period cycle: the first from
     start to the next systole's onset (the next multiple of cycle), then each period [k cycle,
     (k + 1) cycle] that the run reaches the end of. A run that reaches no onset is one part beat,
-    (start, None); the part after the last onset reached is left out."""
+    (start, None); the part after the last onset reached is left out, unless the run goes on
+    part_after (s) or more past it: then it ends the list as a part beat, (onset, None)."""
     onsets = [cycle * k for k in range(int(math.floor(start / cycle + 1e-9)) + 1, int(math.floor(end / cycle + 1e-9)) + 1)]
     if not onsets:
         return [(start, None)]
-    return list(zip([start] + onsets[:-1], onsets))
+    last_part = [(onsets[-1], None)] if part_after is not None and end - onsets[-1] >= part_after - 1e-9 else []
+    return list(zip([start] + onsets[:-1], onsets)) + last_part
 
 
 def earlier_part(bench, extend_from, earlier_work, work, name, rerun, earlier_name=None):

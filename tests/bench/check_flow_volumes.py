@@ -16,7 +16,8 @@ leak -L (L < B / 5) to the end E. Expected, analytically:
   exceeds the flow at the series' start, where taking the series' peak would start there;
 - whole_beats: a run's whole beats under a waveform of period 0.8 s (the LV waveform's), by the
   definition of a beat as the time from one systole's onset to the next's: from the start to the
-  first onset and then whole periods, a run that reaches no onset as one part beat.
+  first onset and then whole periods, a run that reaches no onset as one part beat; with
+  part_after, the rest after the last onset as a last part beat if it is at least that long.
 Each at three steps, within the rule's error of the closed forms (tolerances in the checks below),
 and the forward volume's error falling at the trapezoidal rule's second order."""
 import math
@@ -78,11 +79,21 @@ for name, q in (("no forward flow", [-1.0] * len(t)), ("no reversal", [math.sin(
     result = closing_volume(t, q, [1e-3] * len(t))
     verdict(f"{name} -> {result}", result is None)
 
+
+def same_beats(beats, expected):
+    """Whether the (start, end or None) pairs of beats are those expected."""
+    return len(beats) == len(expected) and all(abs(a - x) < 1e-9 and (b is None if y is None else abs(b - y) < 1e-9)
+                                               for (a, b), (x, y) in zip(beats, expected))
+
+
 # Whole beats of runs from 0.05 s (the demo's start) and from mid-beat, period 0.8 s.
 for start, end, expected in ((0.05, 0.42, [(0.05, None)]), (0.05, 0.85, [(0.05, 0.8)]), (0.05, 1.6, [(0.05, 0.8), (0.8, 1.6)]),
                              (0.05, 1.65, [(0.05, 0.8), (0.8, 1.6)]), (0.85, 1.65, [(0.85, 1.6)]), (0.8, 1.7, [(0.8, 1.6)])):
     beats = whole_beats(start, end, 0.8)
-    same = len(beats) == len(expected) and all(abs(a - x) < 1e-9 and (b is None if y is None else abs(b - y) < 1e-9)
-                                               for (a, b), (x, y) in zip(beats, expected))
-    verdict(f"whole beats of {start:g}-{end:g} s: {beats}", same)
+    verdict(f"whole beats of {start:g}-{end:g} s: {beats}", same_beats(beats, expected))
+# With part_after 0.1 s: also the next beat after the last onset when the run goes on 0.1 s past it.
+for start, end, expected in ((0.05, 0.85, [(0.05, 0.8)]), (0.05, 0.9, [(0.05, 0.8), (0.8, None)]),
+                             (0.05, 1.0, [(0.05, 0.8), (0.8, None)]), (0.05, 0.42, [(0.05, None)])):
+    beats = whole_beats(start, end, 0.8, part_after=0.1)
+    verdict(f"beats of {start:g}-{end:g} s with the part after 0.1 s: {beats}", same_beats(beats, expected))
 exit_status()
