@@ -67,7 +67,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from study_tools import (check_options, closing_volume, earlier_part, flow_volumes, KERNEL_NAMES, LOADED_LEAFLET_STEPS, MMHG,  # noqa: E402
-                         numbers, option_value, record_total_wall_time, whole_beats, with_grad_div, with_leaflets_at_quadrature,
+                         numbers, option_value, record_total_wall_time, whole_beats, windkessel_periodic_onset, with_grad_div, with_leaflets_at_quadrature,
                          with_position_update, write_keeping_notes)
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
@@ -211,9 +211,9 @@ def opening_windows(folder, outputs, t, gradient, backflow_volume, density, at):
     return rows
 
 
-def analyse(rows, folder, density, beat_end):
+def analyse(rows, folder, density, beat_end, windkessel):
     """One beat's figures from its rows (to beat_end, the next systole's onset, or None for a run
-    that ends before it)."""
+    that ends before it); windkessel: the outlet's (peripheral resistance, compliance, cycle)."""
     t, q, dt = column(rows, "time"), column(rows, "Q_in"), column(rows, "dt")
     # The pressures across the valve: the inlet's (the LV's less the source resistance's drop) and the outlet's.
     lv, aortic = column(rows, "P_in"), column(rows, "P_out")
@@ -226,6 +226,11 @@ def analyse(rows, folder, density, beat_end):
                   leaflet_energy=largest(rows, "leaflet-", "elastic_energy"),
                   wall_energy=largest(rows, "wall", "elastic_energy"), wall_displacement=largest(rows, "wall", "max_displacement"),
                   wall_speed=largest(rows, "wall", "max_velocity"), wall_speed_end=column(rows, "wall_max_velocity")[-1])
+    if beat_end is not None:
+        # Where the Windkessel would go if every beat sent this one's outflow: how far from
+        # periodic the run's start was.
+        a, _, periodic = windkessel_periodic_onset(list(t), list(column(rows, "Q_out")), *windkessel)
+        result.update(periodic_onset=periodic, onset_decay=a)
     limits = np.min([column(rows, k) for k in rows[0] if k.startswith("leaflet-") and k.endswith("_step_limit")], axis=0)
     result.update(step_limit=limits.min(), below_dt=float(np.mean(limits < dt)))
     # dt over that limit at most, in the phases the closure splits the beat into (set below).
@@ -355,6 +360,9 @@ def report(summary, beats):
                 lambda r: f"{r['closing']:.3f} + {r['leak_after']:.3f} + {extrapolated(r):.3f} = "
                           f"**{r['closing'] + r['leak_after'] + extrapolated(r):.2f}**", "leak_after")
     row(f"aortic pressure at the end{' of the beat' if whole else ''} (mmHg)", lambda r: f"{r['end_aortic']:.1f}")
+    row("the Windkessel's periodic pressure at the onset if every beat sent this one's outflow (mmHg), and the "
+        "factor by which a beat shrinks the gap to it (study_tools.windkessel_periodic_onset)",
+        lambda r: f"{r['periodic_onset']:.1f}, {r['onset_decay']:.2f}", "periodic_onset")
     row("largest leaflet displacement (cm) / node speed (cm/s)", lambda r: f"{r['displacement']:.3f} / {r['leaflet_speed']:.0f}")
     row("largest wall displacement (cm)", lambda r: f"{r['wall_displacement']:.3f}")
     row("the wall's fastest node: over the beat / at its end (cm/s; it rings at the tether's frequency if it grows, doc/coupling.md)",
@@ -414,12 +422,14 @@ def main():
         rows = list(csv.DictReader(open(series)))
     density = float(re.search(r"set Density *= *(\S+)", text).group(1))
     cycle = float(re.search(r"set Cycle duration *= *(\S+)", text).group(1))
+    windkessel = tuple(float(re.search(rf"set {entry} *= *(\S+)", text).group(1))
+                       for entry in ("Peripheral resistance", "Compliance")) + (cycle,)
     # Whole beats, each from one systole's onset (the LV waveform's period) to the next: after the
     # last onset the LV's contraction bulges the closed leaflets and opens them, a beat not whole,
     # reported as a part beat when the run goes on PART_BEAT past it.
     times = [float(r["time"]) for r in rows]
     beats = [analyse([r for r, time in zip(rows, times) if start - 1e-9 <= time <= (end if end is not None else np.inf) + 1e-9],
-                     WORK / name, density, end) for start, end in whole_beats(times[0], times[-1], cycle, part_after=PART_BEAT)]
+                     WORK / name, density, end, windkessel) for start, end in whole_beats(times[0], times[-1], cycle, part_after=PART_BEAT)]
     lines = report(summary, beats)
     subprocess.run([str(study.ROOT / "scripts" / "plot-hemodynamics"), str(WORK / name),
                     str(study.ROOT / "doc" / f"{DOC}.png")], check=True)

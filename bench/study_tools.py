@@ -182,6 +182,23 @@ def closing_volume(t, q, dt, from_start=False):
     return None
 
 
+def windkessel_periodic_onset(t, q, peripheral_resistance, compliance, cycle):
+    """Where a beat's outflow q (ml/s) at times t would leave the Windkessel, C dP/dt = Q - P / R_p
+    (mmHg), if every beat had it: the flow of t as given and none in the rest of a period of cycle
+    s (before the beat's first time: the valve still shut). Exact over each step for a flow linear
+    in it taken as its mean. Returns (a, b, periodic) for P_end = a P_start + b over one period
+    (a = exp(-cycle / (R_p C))) and the pressure at the onset that the beat repeats,
+    periodic = b / (1 - a); the onsets of k such beats from P0 approach it as a^k."""
+    tau = peripheral_resistance * compliance
+    b = 0.0
+    for i in range(1, len(t)):
+        h = t[i] - t[i - 1]
+        b = b * math.exp(-h / tau) + 0.5 * (q[i] + q[i - 1]) * peripheral_resistance * (1 - math.exp(-h / tau))
+    # The period's rest comes first and without flow: it decays P_start (in a), and adds nothing to b.
+    a = math.exp(-cycle / tau)
+    return a, b, b / (1 - a)
+
+
 def whole_beats(start, end, cycle, part_after=None):
     """The whole beats of a run from start to end under a waveform of period cycle: the first from
     start to the next systole's onset (the next multiple of cycle), then each period [k cycle,

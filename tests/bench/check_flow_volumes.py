@@ -17,7 +17,12 @@ leak -L (L < B / 5) to the end E. Expected, analytically:
 - whole_beats: a run's whole beats under a waveform of period 0.8 s (the LV waveform's), by the
   definition of a beat as the time from one systole's onset to the next's: from the start to the
   first onset and then whole periods, a run that reaches no onset as one part beat; with
-  part_after, the rest after the last onset as a last part beat if it is at least that long.
+  part_after, the rest after the last onset as a last part beat if it is at least that long;
+- windkessel_periodic_onset: the Windkessel C dP/dt = Q - P / R_p (the demo's R_p 0.79 mmHg s/ml,
+  C 1.75 ml/mmHg) over a period of 0.8 s: a = exp(-0.8 / (R_p C)); a steady flow Q0 all period
+  holds P = Q0 R_p; the forward half-sine above over [0.05, 0.05 + T] and nothing else gives
+  b = A (pi / T) (1 + exp(-T / tau)) / (C (1 / tau^2 + (pi / T)^2)) (the convolution of the
+  flow with exp(-t / tau), tau = R_p C, in closed form), second order in the step.
 Each at three steps, within the rule's error of the closed forms (tolerances in the checks below),
 and the forward volume's error falling at the trapezoidal rule's second order."""
 import math
@@ -25,7 +30,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
-from study_tools import closing_volume, flow_volumes, whole_beats  # noqa: E402
+from study_tools import closing_volume, flow_volumes, whole_beats, windkessel_periodic_onset  # noqa: E402
 from checks import check, exit_status, verdict  # noqa: E402
 
 A, T, B, TAU, L, E = 400.0, 0.3, 150.0, 0.02, 3.0, 0.5  # ml/s and s: the size of the 3D demo's beat
@@ -96,4 +101,20 @@ for start, end, expected in ((0.05, 0.85, [(0.05, 0.8)]), (0.05, 0.9, [(0.05, 0.
                              (0.05, 1.0, [(0.05, 0.8), (0.8, None)]), (0.05, 0.42, [(0.05, None)])):
     beats = whole_beats(start, end, 0.8, part_after=0.1)
     verdict(f"beats of {start:g}-{end:g} s with the part after 0.1 s: {beats}", same_beats(beats, expected))
+# The Windkessel's periodic onset.
+RP, C, CYCLE = 0.79, 1.75, 0.8
+TAU_WK = RP * C
+a, b, periodic = windkessel_periodic_onset([0.0, CYCLE], [100.0, 100.0], RP, C, CYCLE)
+check("decay over a period a", a, math.exp(-CYCLE / TAU_WK), 1e-12)
+check("steady 100 ml/s: periodic pressure (mmHg)", periodic, 100.0 * RP, 1e-9)
+exact_b = A * (math.pi / T) * (1 + math.exp(-T / TAU_WK)) / (C * (1 / TAU_WK ** 2 + (math.pi / T) ** 2))
+errors = []
+for n in (100, 200, 400):
+    times = [0.05 + T * k / n for k in range(n + 1)]
+    _, b, periodic = windkessel_periodic_onset(times, [A * math.sin(math.pi * (x - 0.05) / T) for x in times], RP, C, CYCLE)
+    errors.append(abs(b - exact_b))
+    check(f"half-sine ejection, {n} steps: b (mmHg)", b, exact_b, 1e-3 * exact_b)
+    check(f"  periodic onset b / (1 - a) (mmHg)", periodic, exact_b / (1 - math.exp(-CYCLE / TAU_WK)), 1e-3 * exact_b)
+order = math.log2(errors[1] / errors[2])
+verdict(f"its error falls at order {order:.2f} (second)", 1.8 < order < 2.2)
 exit_status()
