@@ -352,7 +352,7 @@ def report(summary, beats):
         row("leak after the closure (s: ml)", lambda r: f"{r['after_from']:.2f}-{r['end']:g}: {r['leak_after']:.3f}", "leak_after")
         row(f"leak rate, the last {LAST_WINDOWS} windows (ml/s)", lambda r: f"{r['end_leak_rate']:.2f}", "leak_after")
         if whole:
-            row("regurgitant volume: closing + leak to the next systole's onset" + (" (the part beat: to the run's end)" if part else "") + " (ml)",
+            row("regurgitant volume: closing + leak to the next systole's onset" + (" (the part beat: to the run's end)" if part and "leak_after" in part else "") + " (ml)",
                 lambda r: f"{r['closing']:.3f} + {r['leak_after']:.3f} = **{r['closing'] + r['leak_after']:.2f}**", "leak_after")
         else:
             extrapolated = lambda r: r["end_leak_rate"] * (CLOSED_UNTIL - END)

@@ -185,8 +185,8 @@ def closing_volume(t, q, dt, from_start=False):
 def windkessel_periodic_onset(t, q, peripheral_resistance, compliance, cycle):
     """Where a beat's outflow q (ml/s) at times t would leave the Windkessel, C dP/dt = Q - P / R_p
     (mmHg), if every beat had it: the flow of t as given and none in the rest of a period of cycle
-    s (before the beat's first time: the valve still shut). Exact over each step for a flow linear
-    in it taken as its mean. Returns (a, b, periodic) for P_end = a P_start + b over one period
+    s (before the beat's first time: the valve still shut). Exact over each step for the flow held
+    at its mean over the step (second order in the step). Returns (a, b, periodic) for P_end = a P_start + b over one period
     (a = exp(-cycle / (R_p C))) and the pressure at the onset that the beat repeats,
     periodic = b / (1 - a); the onsets of k such beats from P0 approach it as a^k."""
     tau = peripheral_resistance * compliance

@@ -114,7 +114,7 @@ for n in (100, 200, 400):
     _, b, periodic = windkessel_periodic_onset(times, [A * math.sin(math.pi * (x - 0.05) / T) for x in times], RP, C, CYCLE)
     errors.append(abs(b - exact_b))
     check(f"half-sine ejection, {n} steps: b (mmHg)", b, exact_b, 1e-3 * exact_b)
-    check(f"  periodic onset b / (1 - a) (mmHg)", periodic, exact_b / (1 - math.exp(-CYCLE / TAU_WK)), 1e-3 * exact_b)
+    check("  periodic onset b / (1 - a) (mmHg)", periodic, exact_b / (1 - math.exp(-CYCLE / TAU_WK)), 1e-3 * exact_b)
 order = math.log2(errors[1] / errors[2])
 verdict(f"its error falls at order {order:.2f} (second)", 1.8 < order < 2.2)
 exit_status()
