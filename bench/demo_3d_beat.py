@@ -115,7 +115,7 @@ def suffix(end, damped=True, bdf2=True, dt=None, earlier=None):
                if damped and WALL_DAMPING is not None else "")
     damping += ("_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
                 if bdf2 and POSITION_UPDATE else "")
-    damping += "".join(f"_dt{d:g}_to{t:g}" for d, t in list(zip(EARLIER_DTS or (), EXTEND_CHAIN))[:earlier])
+    damping += "".join(f"_dt{d:g}_to{t:g}" for d, t in EARLIER_PARTS[:earlier])
     return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{dt:g}" if dt != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
@@ -126,14 +126,16 @@ def suffix(end, damped=True, bdf2=True, dt=None, earlier=None):
 
 EXTEND_CHAIN = option_value("--extend-from", numbers(float), [])  # s: where each earlier part ended
 EXTEND_FROM = EXTEND_CHAIN[-1] if EXTEND_CHAIN else None  # the one this run resumes from
+EARLIER_PARTS = list(zip(EARLIER_DTS or (), EXTEND_CHAIN))  # (step, end) of each part before this run
+listed = lambda values: ",".join(f"{v:g}" for v in values)  # noqa: E731 (a list option as it was given)
 if EARLIER_DTS is not None and len(EARLIER_DTS) != len(EXTEND_CHAIN):
-    sys.exit(f"bench/demo_3d_beat.py --earlier-dt {','.join(f'{d:g}' for d in EARLIER_DTS)}: give one step for each "
+    sys.exit(f"bench/demo_3d_beat.py --earlier-dt {listed(EARLIER_DTS)}: give one step for each "
              f"time of --extend-from (the time the run made with that step ended; {len(EXTEND_CHAIN)} given)")
 if len(EXTEND_CHAIN) > 1 and EARLIER_DTS is None:
-    sys.exit(f"bench/demo_3d_beat.py --extend-from {','.join(f'{t:g}' for t in EXTEND_CHAIN)}: several parts need "
+    sys.exit(f"bench/demo_3d_beat.py --extend-from {listed(EXTEND_CHAIN)}: several parts need "
              "--earlier-dt, the step of each")
 if any(a >= b for a, b in zip(EXTEND_CHAIN, EXTEND_CHAIN[1:])):
-    sys.exit(f"bench/demo_3d_beat.py --extend-from {','.join(f'{t:g}' for t in EXTEND_CHAIN)}: expected the times "
+    sys.exit(f"bench/demo_3d_beat.py --extend-from {listed(EXTEND_CHAIN)}: expected the times "
              "in increasing order, one for each part's end")
 SUFFIX = suffix(END)
 WORK = study.ROOT / "output" / ("bench_demo_3d_beat" + SUFFIX)
@@ -300,7 +302,7 @@ def report(summary, beats):
              + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there"
                 + (f" at dt {EARLIER_DTS[-1]:g} s" if EARLIER_DTS else "")
                 + "".join(f", itself resumed at {t:g} s from a run at dt {d:g} s"
-                          for d, t in reversed(list(zip(EARLIER_DTS or (), EXTEND_CHAIN))[:-1]))
+                          for d, t in reversed(EARLIER_PARTS[:-1]))
                 + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "")
                 + (" with the midpoint positions" if EXTEND_FROM == POSITION_UPDATE_FROM else "") + " (its checkpoint), the wall time "
                 "both parts'." if EXTEND_FROM is not None else "."), ""]
