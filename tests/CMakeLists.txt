@@ -8,7 +8,7 @@ foreach(_folder base fluid scene circulation structure coupling checkpoint image
 endforeach()
 
 # The benches' own checks, with Debian's python (the benches' interpreter): their command line,
-# the leaflets' swept volume of the sealing bench, and the flow and closing volumes.
-foreach(_check check_options check_surface_volume check_flow_volumes)
+# the leaflets' swept volume of the sealing bench, the flow and closing volumes, and the folds' measures.
+foreach(_check check_options check_surface_volume check_flow_volumes check_leaflet_folds)
   add_test(NAME bench/${_check} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/${_check}.py)
 endforeach()
