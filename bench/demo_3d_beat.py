@@ -17,7 +17,7 @@ doc/demo-3d-beat-to0.45-grad-div-100.md and the like) and its pressures and flow
 (scripts/plot-hemodynamics).
 
     bench/demo_3d_beat.py [--reuse] [--grid 12] [--end 0.42] [--dt 1e-4] [--grad-div 100]
-                          [--leaflet-kernel IB_3] [--leaflet-points quadrature] [--leaflet-opening 0.15]
+                          [--leaflet-kernel IB_3] [--leaflet-kernel-from 0.85] [--leaflet-points quadrature] [--leaflet-opening 0.15]
                           [--extend-from 0.08] [--leaflet-matrix 100] [--commissure-grading 0.9]
                           [--wall-tether-damping 1] [--wall-damping-from 0.11]
                           [--position-update BDF2] [--position-update-from 0.11] [--earlier-dt 2.5e-4]
@@ -32,7 +32,7 @@ the rest as a part beat if it is 0.1 s or longer (--end 1: 0.8-1 s, the opening 
 --dt DT: the step (if not given, study_tools.LOADED_LEAFLET_STEPS: 1e-4, 6.25e-5 and 4e-5 s at
 n = 8, 12 and 16, below the loaded leaflets' step limit; 10 ms must be a whole number of steps). --grad-div G: Fluid/Grad-div
 stabilization (the scene's 10 if not given). --leaflet-kernel K: the leaflets' delta kernel instead
-of the scene's IB_6. --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3
+of the scene's IB_6; --leaflet-kernel-from T: from T, as --wall-damping-from (below). --leaflet-points quadrature: the leaflets coupled at Gauss points (about 3
 times the cost per step) instead of their nodes (the scene). --leaflet-opening A: the leaflets meshed
 partly open (the model's Leaflets/Free edge opening, A in (0, 0.8]) instead of closed with
 their free edges touching. --leaflet-matrix C1: the leaflets' matrix modulus c1 (kPa; the paper's
@@ -72,7 +72,7 @@ from study_tools import (check_options, closing_volume, earlier_part, flow_volum
 if __name__ == "__main__":
     check_options(__doc__, flags=("--reuse",),
                   values={"--end": float, "--dt": float, "--grad-div": float, "--grid": tuple(map(str, LOADED_LEAFLET_STEPS)),
-                          "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES,
+                          "--leaflet-points": ("nodes", "quadrature"), "--leaflet-kernel": KERNEL_NAMES, "--leaflet-kernel-from": float,
                           "--leaflet-opening": float, "--extend-from": numbers(float), "--leaflet-matrix": float,
                           "--commissure-grading": float, "--wall-tether-damping": float, "--wall-damping-from": float,
                           "--position-update": ("BDF2",), "--position-update-from": float, "--earlier-dt": numbers(float)})
@@ -83,6 +83,7 @@ GRID = int(option_value("--grid", tuple(map(str, LOADED_LEAFLET_STEPS)), "8"))  
 END = option_value("--end", float, 0.42)
 DT = option_value("--dt", float, LOADED_LEAFLET_STEPS[GRID])
 KERNEL = option_value("--leaflet-kernel", KERNEL_NAMES)  # the scene's: IB_6
+KERNEL_FROM = option_value("--leaflet-kernel-from", float)  # s; the run's start if not given
 GRAD_DIV = option_value("--grad-div", float)
 LEAFLET_POINTS = option_value("--leaflet-points", ("nodes", "quadrature"), "nodes")
 OPENING = option_value("--leaflet-opening", float, 0.0)
@@ -106,17 +107,20 @@ PART_BEAT = 0.1  # s: a run this far past its last systole's onset holds the nex
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 
 
-def suffix(end, damped=True, bdf2=True, dt=None, earlier=None):
+def suffix(end, damped=True, bdf2=True, kernel=True, dt=None, earlier=None):
     """The options' tag of the output folder and report for a run to `end` with the step dt (--dt
     if None; without the wall's damping unless damped, without the BDF2 positions unless bdf2,
-    with the steps of the first `earlier` parts it extends (all if None))."""
+    with the scene's kernel unless kernel, with the steps of the first `earlier` parts it extends
+    (all if None))."""
     dt = DT if dt is None else dt
     damping = (f"_wall_damping{WALL_DAMPING:g}" + (f"_from{WALL_DAMPING_FROM:g}" if WALL_DAMPING_FROM is not None else "")
                if damped and WALL_DAMPING is not None else "")
     damping += ("_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
                 if bdf2 and POSITION_UPDATE else "")
     damping += "".join(f"_dt{d:g}_to{t:g}" for d, t in EARLIER_PARTS[:earlier])
-    return ((f"_n{GRID}" if GRID != 8 else "") + (f"_{KERNEL.lower()}" if KERNEL else "")
+    kernel_tag = (f"_{KERNEL.lower()}" + (f"_from{KERNEL_FROM:g}" if KERNEL_FROM is not None else "")
+                  if kernel and KERNEL else "")
+    return ((f"_n{GRID}" if GRID != 8 else "") + kernel_tag
             + (f"_to{end:g}" if end != 0.42 else "") + (f"_dt{dt:g}" if dt != LOADED_LEAFLET_STEPS[GRID] else "")
             + (f"_grad_div_{GRAD_DIV:g}" if GRAD_DIV is not None else "")
             + ("_quadrature" if LEAFLET_POINTS == "quadrature" else "") + (f"_open{OPENING:g}" if OPENING else "")
@@ -145,6 +149,9 @@ if EXTEND_FROM is not None and not 0.05 < EXTEND_FROM < END:
 if WALL_DAMPING_FROM is not None and (WALL_DAMPING is None or EXTEND_FROM is None or WALL_DAMPING_FROM > EXTEND_FROM):
     sys.exit(f"bench/demo_3d_beat.py --wall-damping-from {WALL_DAMPING_FROM:g}: give it with --wall-tether-damping and "
              "--extend-from, at or before the time extended from (the damped run resumes from the undamped one there)")
+if KERNEL_FROM is not None and (KERNEL is None or EXTEND_FROM is None or KERNEL_FROM > EXTEND_FROM):
+    sys.exit(f"bench/demo_3d_beat.py --leaflet-kernel-from {KERNEL_FROM:g}: give it with --leaflet-kernel and "
+             "--extend-from, at or before the time extended from (the run resumes from the one with the scene's kernel there)")
 if POSITION_UPDATE_FROM is not None and (POSITION_UPDATE is None or EXTEND_FROM is None or POSITION_UPDATE_FROM > EXTEND_FROM):
     sys.exit(f"bench/demo_3d_beat.py --position-update-from {POSITION_UPDATE_FROM:g}: give it with --position-update and "
              "--extend-from, at or before the time extended from (the run resumes from the midpoint one there)")
@@ -293,6 +300,8 @@ def report(summary, beats):
              + (f"meshed partly open, Leaflets/Free edge opening {OPENING:g}" if OPENING else "meshed closed") + f") to {END:g} s, dt {DT:g} s, "
              f"grad-div {GRAD_DIV if GRAD_DIV is not None else 10:g}, the leaflets at their {points}"
              + (f", their matrix c1 = {MATRIX:g} kPa (the fresh set's fibres)" if MATRIX is not None else "")
+             + (f", their delta kernel {KERNEL}" + (f" from {KERNEL_FROM:g} s" if KERNEL_FROM is not None else "")
+                if KERNEL else "")
              + (f", the wall's tether damped with eta = {WALL_DAMPING:g} kPa s/cm^2"
                 + (f" from {WALL_DAMPING_FROM:g} s" if WALL_DAMPING_FROM is not None else "") if WALL_DAMPING is not None else "")
              + (", the parts moved by BDF2 positions (Coupling/Position update)"
@@ -304,7 +313,8 @@ def report(summary, beats):
                 + "".join(f", itself resumed at {t:g} s from a run at dt {d:g} s"
                           for d, t in reversed(EARLIER_PARTS[:-1]))
                 + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "")
-                + (" with the midpoint positions" if EXTEND_FROM == POSITION_UPDATE_FROM else "") + " (its checkpoint), the wall time "
+                + (" with the midpoint positions" if EXTEND_FROM == POSITION_UPDATE_FROM else "")
+                + (" with the scene's kernel, IB_6" if EXTEND_FROM == KERNEL_FROM else "") + " (its checkpoint), the wall time "
                 "both parts'." if EXTEND_FROM is not None else "."), ""]
     if summary["status"] != "completed":
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
@@ -408,6 +418,7 @@ def main():
         earlier_dt = DT if EARLIER_DTS is None else EARLIER_DTS[-1]
         earlier_work = WORK.with_name("bench_demo_3d_beat" + suffix(EXTEND_FROM, damped=EXTEND_FROM != WALL_DAMPING_FROM,
                                                                      bdf2=EXTEND_FROM != POSITION_UPDATE_FROM,
+                                                                     kernel=EXTEND_FROM != KERNEL_FROM,
                                                                      dt=earlier_dt, earlier=len(EXTEND_CHAIN) - 1))
         restart, earlier_wall = earlier_part("bench/demo_3d_beat.py", EXTEND_FROM, earlier_work, WORK, name,
                                              rerun=not ("--reuse" in sys.argv and study.ran_before(text, WORK, name)),
