@@ -4,7 +4,7 @@ run, or any run with leaflet-k.pvd) between --from and --to, the smallest volume
 over reference, of the elements' vertex tetrahedra (the output writes each P2 tetrahedron by its
 four vertices), where that element's reference centre is, and how many elements are below 0.1.
 A ratio at or below 0 means the element's vertices have crossed: its curved P2 edges can still
-keep J > 0 at its Gauss points (runs go on through ratios of -0.7), but it is folded. For the
+keep J > 0 at its Gauss points (runs go on through ratios of -2.2), but it is folded. For the
 cause of an "element is inverted" stop: which leaflets fold, where, and how it got there.
 
     bench/leaflet_folds.py [--from 0.3] [--to 0.4] FOLDER [FOLDER ...]
@@ -16,7 +16,7 @@ mesh (its ids as the model builder writes them: attachment, free edge, ventricul
 faces, commissure ends), and the folded share by the reference tetrahedra's volume quality
 6 sqrt(2) V / l_rms^3 (1 regular, as the model's summary), which tells a fold that follows the
 mesh's slivers from one that follows the load. Reads the VTU files and the leaflets' Gmsh meshes
-that the run's scene (FOLDER.prm beside it) names (seconds per output)."""
+that the run's scene names (RUN.prm beside the folder RUN that holds the .pvd files; seconds per output)."""
 import re
 import sys
 from pathlib import Path
