@@ -230,6 +230,9 @@ def earlier_part(bench, extend_from, earlier_work, work, name, rerun, earlier_na
         return None, earlier_wall
     shutil.rmtree(work / name, ignore_errors=True)
     shutil.copytree(earlier, work / name)
+    # The copy's summary is the earlier run's: a restart that dies before it writes its own must
+    # read as missing, not as that run completed (a report of the earlier part under this name).
+    (work / name / "summary.json").unlink()
     return work / name / "checkpoints" / Path(summary["latest_checkpoint"]).name, earlier_wall
 
 

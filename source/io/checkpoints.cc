@@ -15,6 +15,30 @@ namespace valsalva::io
   using namespace dealii;
   namespace fs = std::filesystem;
 
+  namespace
+  {
+    // deal.II opens a checkpoint's fluid.mesh_fixed.data and fluid.mesh_variable.data with
+    // MPI_File_open, and Open MPI 4.1 (Debian 12's) writes each such name as given plus
+    // ".locktest.<rank>" into a 256-character buffer (its sharedfp/lockedfile component,
+    // open-mpi/ompi#13565, fixed in 5.0.10) and aborts past it. 240 leaves room for 5-digit ranks.
+    constexpr std::size_t longest_mpi_io_name = 240;
+    const std::string     longest_mesh_file   = "/fluid.mesh_variable.data";
+
+    /// Why a checkpoint folder's path is too long for Open MPI, and how long the entry may be
+    /// (@p fixed: the characters the code adds after it); empty if it is not.
+    std::string too_long_for_mpi_io(const std::string &entry_value, const std::string &folder, const std::size_t fixed)
+    {
+      const std::string name = folder + longest_mesh_file;
+      if (name.size() <= longest_mpi_io_name)
+        return "";
+      return "the checkpoint's files would be named by " + std::to_string(name.size()) + " characters (" + name +
+             "), and Open MPI 4.1 aborts on MPI-IO file names past " + std::to_string(longest_mpi_io_name) +
+             " (a fixed buffer in its sharedfp/lockedfile component, open-mpi/ompi#13565): give a path of at most " +
+             std::to_string(longest_mpi_io_name - fixed - longest_mesh_file.size()) + " characters (this one has " +
+             std::to_string(entry_value.size()) + ")";
+    }
+  } // namespace
+
   void CheckpointParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Checkpoints");
@@ -46,7 +70,12 @@ namespace valsalva::io
     , directory_(output_directory + "/checkpoints")
     , comm_(comm)
     , root_(Utilities::MPI::this_mpi_process(comm) == 0)
-  {}
+  {
+    // The longest folder a checkpoint is written in: step-NNNNNN.partial.
+    const std::string longest_folder = folder_of(0) + ".partial";
+    const std::string problem = too_long_for_mpi_io(output_directory, longest_folder, longest_folder.size() - output_directory.size());
+    AssertThrow(problem.empty(), ExcInvalidEntry("Scene/Output directory", output_directory, problem));
+  }
 
   std::string CheckpointStore::folder_of(const unsigned int step) const
   {
@@ -153,7 +182,11 @@ namespace valsalva::io
     while (folder.size() > 1 && folder.back() == '/')
       folder.pop_back();
     if (fs::exists(state_file(folder)))
-      return folder;
+      {
+        const std::string problem = too_long_for_mpi_io(argument, folder, 0);
+        AssertThrow(problem.empty(), ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, problem));
+        return folder;
+      }
     AssertThrow(fs::is_directory(folder),
                 ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, "the folder does not exist; " + hint));
     std::vector<std::string> complete;
@@ -169,7 +202,10 @@ namespace valsalva::io
     AssertThrow(!complete.empty(),
                 ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument,
                                 "it holds no complete checkpoint; " + hint));
-    return *std::max_element(complete.begin(), complete.end());
+    const std::string newest  = *std::max_element(complete.begin(), complete.end());
+    const std::string problem = too_long_for_mpi_io(argument, newest, newest.size() - argument.size());
+    AssertThrow(problem.empty(), ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, problem));
+    return newest;
   }
 
   void CheckpointStore::kill_point(const unsigned int step)

@@ -5,6 +5,8 @@
 // the names the message must contain, chosen from the entry names and the value given).
 // Faults in a run (a diverged solve, the stability guard) must also write a checkpoint of the
 // last good step and name it; a restart from it with a smaller time step must then finish.
+// Paths too long for Open MPI 4.1's MPI-IO (its 256-character buffer, open-mpi/ompi#13565:
+// a checkpoint's file names past 240 characters abort it) stop with the entry and the limit.
 #include "checkpoint_scene.h"
 #include "../coupling/coupled_rings.h"
 
@@ -43,7 +45,7 @@ namespace
 int main()
 {
   remove_folders({"bad_input_output", "case_output", "guard_output", "good_output", "empty_folder", "corrupt_state",
-                  "corrupt_fields"});
+                  "corrupt_fields", "long_checkpoint"});
   const std::string good = small_channel_scene;
   // Input errors.
   expect_stop("misspelled entry", replace(good, "set Viscosity = 1", "set Viscosty = 1"), {"Viscosty", "Did you mean <Viscosity>"});
@@ -145,5 +147,18 @@ int main()
               replace(shipped_scene("prm/structure/uniaxial_along_fibres.prm", "case_output"), "subsection Scene",
                       "subsection Checkpoints\n  set Restart from = good_output\nend\nsubsection Scene"),
               {"Restart from", "structure-only"});
+  // Paths MPI-IO cannot open: an output folder of 217 characters (at most 183 leave the
+  // checkpoints' 57 within 240), and a checkpoint moved into a folder of 230.
+  expect_stop("output folder too long for the checkpoints' MPI-IO",
+              replace(good, "bad_input_output", "bad_input_output/" + std::string(200, 'x')),
+              {"Scene/Output directory", "Open MPI", "240", "at most 183 characters"});
+  {
+    const std::string deep = "long_checkpoint/" + std::string(230, 'y');
+    std::filesystem::create_directories(deep);
+    std::filesystem::copy("good_output/checkpoints/step-000002", deep + "/step-000002",
+                          std::filesystem::copy_options::recursive);
+    expect_stop("restart from a checkpoint path too long for MPI-IO", longer, {"Restart from", "Open MPI", "240"},
+                "--restart " + deep + "/step-000002 case.prm");
+  }
   out_file << "cases: " << n_cases << std::endl;
 }
