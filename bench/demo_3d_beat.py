@@ -52,12 +52,16 @@ goes on with --dt (the ejection at a larger step, the closure at the one that cl
 the first step after the change is BDF1). A run of several steps extends such a run in turn:
 --extend-from T1,T2 --earlier-dt DT1,DT2 resumes at T2 the run made at DT2 from T1 on, which
 itself resumed at T1 the run made at DT1 (e.g. the ejection at 2.5e-4 s to 0.3 s, the closure
-at 1.25e-4 s to 0.45 s, the diastole at 2.5e-4 s again). --reuse: a run of the same settings
+at 1.25e-4 s to 0.45 s, the diastole at 2.5e-4 s again). The folder and report name each earlier
+part by its step and end (_dt2.5e-4_to0.3 ...); past 70 characters of these, by their digest
+(_parts and 10 hex digits), which keeps the checkpoints' paths within Open MPI's limit
+(doc/checkpoints.md, "Limits"). --reuse: a run of the same settings
 that finished (or that the stability guard stopped) is read instead of run again.
 Per step with the nodes, alone on this machine's 2 cores (doc/performance.md): 0.59 s at n = 8,
 1.50 s at n = 12, 2.83 s at n = 16 (0.05-0.42 s at n = 8: about 36 minutes).
 """
 import csv
+import hashlib
 import re
 import subprocess
 import sys
@@ -104,6 +108,7 @@ if abs(WINDOW / DT - round(WINDOW / DT)) > 1e-6 * WINDOW / DT:
              f"whole number of steps (e.g. --dt {WINDOW / (int(WINDOW / DT) + 1):g} or {WINDOW / max(1, int(WINDOW / DT)):g})")
 LAST_WINDOWS = 3  # the leak rate at the end: the mean of the last windows'
 PART_BEAT = 0.1  # s: a run this far past its last systole's onset holds the next beat's opening and peak flow
+LONGEST_PARTS_TAG = 70  # characters of the earlier parts' tags spelled out (the four-part chains run so far: 66)
 CLOSED_UNTIL = 0.853  # s: where the demo beat's LV pressure passes the aortic again (doc/results.md)
 
 
@@ -117,7 +122,12 @@ def suffix(end, damped=True, bdf2=True, kernel=True, dt=None, earlier=None):
                if damped and WALL_DAMPING is not None else "")
     damping += ("_bdf2" + (f"_from{POSITION_UPDATE_FROM:g}" if POSITION_UPDATE_FROM is not None else "")
                 if bdf2 and POSITION_UPDATE else "")
-    damping += "".join(f"_dt{d:g}_to{t:g}" for d, t in EARLIER_PARTS[:earlier])
+    parts = "".join(f"_dt{d:g}_to{t:g}" for d, t in EARLIER_PARTS[:earlier])
+    if len(parts) > LONGEST_PARTS_TAG:
+        # Open MPI 4.1 aborts on checkpoint paths past 240 characters (doc/checkpoints.md):
+        # a long chain's parts are named by a digest of their tags instead.
+        parts = "_parts" + hashlib.sha1(parts.encode()).hexdigest()[:10]
+    damping += parts
     kernel_tag = (f"_{KERNEL.lower()}" + (f"_from{KERNEL_FROM:g}" if KERNEL_FROM is not None else "")
                   if kernel and KERNEL else "")
     return ((f"_n{GRID}" if GRID != 8 else "") + kernel_tag
