@@ -60,8 +60,8 @@ def worst_element(tetrahedra, ratio):
 
 def volume_quality(tetrahedra):
     """6 sqrt(2) V / l_rms^3 of each tetrahedron (n x 4 x 3): 1 for a regular one, 0 for a flat one."""
+    volume = np.abs(volumes(tetrahedra.reshape(-1, 3), np.arange(4 * len(tetrahedra)).reshape(-1, 4)))
     a, b, c, d = (tetrahedra[:, i] for i in range(4))
-    volume = np.abs(np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a)) / 6
     edges = (b - a, c - a, d - a, c - b, d - b, d - c)
     l_rms = np.sqrt(sum(np.einsum("ij,ij->i", e, e) for e in edges) / 6)
     return 6 * np.sqrt(2) * volume / l_rms**3

@@ -20,7 +20,7 @@ namespace valsalva::io
     // deal.II opens a checkpoint's fluid.mesh_fixed.data and fluid.mesh_variable.data with
     // MPI_File_open, and Open MPI 4.1 (Debian 12's) writes each such name as given plus
     // ".locktest.<rank>" into a 256-character buffer (its sharedfp/lockedfile component,
-    // open-mpi/ompi#13565, fixed in 5.0.10) and aborts past it. 240 leaves room for 5-digit ranks.
+    // open-mpi/ompi#13565, fixed upstream in December 2025) and aborts past it. 240 leaves room for 5-digit ranks.
     constexpr std::size_t longest_mpi_io_name = 240;
     const std::string     longest_mesh_file   = "/fluid.mesh_variable.data";
 
