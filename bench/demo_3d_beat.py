@@ -299,6 +299,13 @@ def analyse(rows, folder, density, beat_end, windkessel):
     return result
 
 
+def resumed_run_setting(t):
+    """How the run a part resumed from at t differed from the part itself: an option switched on at t."""
+    return ((" without the damping" if t == WALL_DAMPING_FROM else "")
+            + (" with the midpoint positions" if t == POSITION_UPDATE_FROM else "")
+            + (" with the scene's kernel, IB_6" if t == KERNEL_FROM else ""))
+
+
 def report(summary, beats):
     """The report's lines: the run, then a table of each beat's figures (one column per whole beat)
     and per beat its opening's and closure's 10 ms windows."""
@@ -320,12 +327,12 @@ def report(summary, beats):
              f"{summary['wall_time']:.0f} s wall time ({summary['wall_time'] / summary['steps']:.2f} s per step)"
              + (f"; resumed at {EXTEND_FROM:g} s from the end of the same run to there"
                 + (f" at dt {EARLIER_DTS[-1]:g} s" if EARLIER_DTS else "")
-                + "".join(f", itself resumed at {t:g} s from a run at dt {d:g} s"
+                + resumed_run_setting(EXTEND_FROM)
+                + "".join(f", itself resumed at {t:g} s from a run at dt {d:g} s" + resumed_run_setting(t)
                           for d, t in reversed(EARLIER_PARTS[:-1]))
-                + (" without the damping" if EXTEND_FROM == WALL_DAMPING_FROM else "")
-                + (" with the midpoint positions" if EXTEND_FROM == POSITION_UPDATE_FROM else "")
-                + (" with the scene's kernel, IB_6" if EXTEND_FROM == KERNEL_FROM else "") + " (its checkpoint), the wall time "
-                "both parts'." if EXTEND_FROM is not None else "."), ""]
+                + " (its checkpoint), the wall time "
+                + ("both parts'." if len(EARLIER_PARTS) <= 1 else f"all {len(EARLIER_PARTS) + 1} parts'.")
+                if EXTEND_FROM is not None else "."), ""]
     if summary["status"] != "completed":
         lines += [f"**The run stopped at {summary['final_time']:g} s ({summary['status']}):** "
                   + summary.get("error", "").split("\n")[0].strip() + " The figures below are those up to there.", ""]
