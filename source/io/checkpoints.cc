@@ -181,12 +181,15 @@ namespace valsalva::io
     std::string folder = argument;
     while (folder.size() > 1 && folder.back() == '/')
       folder.pop_back();
+    // Both ways out name a folder MPI-IO will open: check its length once, here.
+    const auto openable = [&argument](const std::string &checkpoint) {
+      const std::size_t added   = checkpoint.size() > argument.size() ? checkpoint.size() - argument.size() : 0;
+      const std::string problem = too_long_for_mpi_io(argument, checkpoint, added);
+      AssertThrow(problem.empty(), ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, problem));
+      return checkpoint;
+    };
     if (fs::exists(state_file(folder)))
-      {
-        const std::string problem = too_long_for_mpi_io(argument, folder, 0);
-        AssertThrow(problem.empty(), ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, problem));
-        return folder;
-      }
+      return openable(folder);
     AssertThrow(fs::is_directory(folder),
                 ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, "the folder does not exist; " + hint));
     std::vector<std::string> complete;
@@ -202,10 +205,7 @@ namespace valsalva::io
     AssertThrow(!complete.empty(),
                 ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument,
                                 "it holds no complete checkpoint; " + hint));
-    const std::string newest  = *std::max_element(complete.begin(), complete.end());
-    const std::string problem = too_long_for_mpi_io(argument, newest, newest.size() - argument.size());
-    AssertThrow(problem.empty(), ExcInvalidEntry("Checkpoints/Restart from (or --restart)", argument, problem));
-    return newest;
+    return openable(*std::max_element(complete.begin(), complete.end()));
   }
 
   void CheckpointStore::kill_point(const unsigned int step)
