@@ -117,7 +117,7 @@ namespace valsalva
     // Diagnostics of the last step.
     double energy = 0, volume = 0, enclosed = 0, max_displacement = 0, max_velocity = 0, step_fraction = 0, force_defect = 0,
            adjoint_defect = 0;
-    double smallest_J      = 1; ///< det F at the Gauss points where the forces acted
+    double smallest_J      = 1; ///< det F at the quadrature points where the forces acted
     double previous_energy = 0; ///< the elastic energy where the forces acted in the step before
     structure::BoundaryShape<dim> shape; ///< of the enclosing boundary
     unsigned int max_rule = 0;
@@ -487,7 +487,7 @@ namespace valsalva
               // That part's forces, not this step's size, moved the fluid: a smaller dt from here does not help.
               message << "Part " << source->part->name() << "'s elastic energy jumped " << source->energy / source->previous_energy
                       << "-fold in this step (" << source->previous_energy << " to " << source->energy
-                      << " erg; its smallest det F at the Gauss points " << source->smallest_J << ", column "
+                      << " erg; its smallest det F at its quadrature points " << source->smallest_J << ", column "
                       << source->part->name() << "_smallest_J): its forces, and with them the fluid, jumped. The path "
                       << "into this state was lost before this step: resume from an earlier checkpoint with a smaller "
                       << "Time stepping/Time step, or refine that part's mesh.";

@@ -257,8 +257,14 @@ namespace valsalva::structure
                   reduced.reinit(cell);
                   reduced.get_function_gradients(d, grad_d_reduced);
                   for (unsigned int q = 0; q < reduced.n_quadrature_points; ++q)
-                    energy += add_stress_terms<dim>(*material.volumetric, deformation_gradient<dim>(grad_d_reduced[q]),
-                                                    no_fibres, reduced, q, component, local_r, K);
+                    {
+                      // The penalty's own points: a curved P2 element can fold here first, while
+                      // det F at the Gauss points above is still well away from 0.
+                      const Tensor<2, dim> F_reduced = deformation_gradient<dim>(grad_d_reduced[q]);
+                      smallest_J                     = std::min(smallest_J, determinant(F_reduced));
+                      energy += add_stress_terms<dim>(*material.volumetric, F_reduced, no_fibres, reduced, q, component,
+                                                      local_r, K);
+                    }
                 }
               if ((kappa > 0 || eta > 0) && is_tethered(conditions_, cell))
                 {
@@ -357,7 +363,8 @@ namespace valsalva::structure
         if (first_inverted_cell_ != numbers::invalid_unsigned_int)
           for (const auto &cell : part_.triangulation().active_cell_iterators())
             if (cell->active_cell_index() == first_inverted_cell_)
-              where << " (element " << first_inverted_cell_ << ", reference centre " << cell->center() << ")";
+              where << " (element " << first_inverted_cell_ << ", reference centre " << cell->center()
+                    << "; smallest det F " << smallest_jacobian_ << ")";
         AssertThrow(false, ExcSceneError("Part " + part_.name() + ": an element is inverted (J <= 0)" + where.str() +
                                          "; the part has deformed beyond what its mesh can represent (a smaller "
                                          "time step, a finer mesh or a stiffer volumetric penalty may help)."));

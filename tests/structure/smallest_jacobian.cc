@@ -8,8 +8,16 @@
 //    value is where the forces are evaluated);
 //  - an inverted state d = (-1.5 x, 0): J = -0.5; the force evaluation stops with an error
 //    that names an inverted element (the run's guard reports it), and the smallest J is still
-//    that of the state.
+//    that of the state;
+//  - with a volumetric penalty, whose reduced rule QGauss(2) has points of its own:
+//    d = (0, e (x - x1)^2 y) gives J = 1 + e (x - x1)^2, smallest at x = x1. With x1 the first
+//    cell's reduced abscissa 0.25 (1 - 1/sqrt(3)) / 2 the smallest J is 1 exactly, there; the
+//    Gauss points alone would give 1 + e (x1 - 0.25 (1 - sqrt(3/5)) / 2)^2 = 1.00608 (e = 10).
 #include <valsalva/structure/elastic_forces.h>
+#include <valsalva/structure/material_laws.h>
+
+#include <iomanip>
+#include <sstream>
 
 #include "../part_helpers.h"
 #include "../tests.h"
@@ -52,4 +60,16 @@ int main(int argc, char **argv)
   check_range("|J + 0.5|", std::abs(smallest_J("-1.5 * x; 0") + 0.5), 0, 1e-12);
   out() << "inverted: the force evaluation names an inverted element: "
         << (error.find("inverted") != std::string::npos ? "yes" : "no") << "\n";
+
+  MaterialMap penalised = neo_hookean_10_kPa();
+  penalised.at(0).volumetric = std::make_unique<VolumetricPenalty>(1000 * units::kPa);
+  const ElasticForces<2> penalised_forces(part, penalised, fibres, free);
+  const double           x1 = 0.25 * (1 - 1 / std::sqrt(3.0)) / 2;
+  std::ostringstream x_minus_x1;
+  x_minus_x1 << std::setprecision(17) << "(x - " << x1 << ")";
+  part.set_displacement(interpolated(part, "0; 10 * " + x_minus_x1.str() + " * " + x_minus_x1.str() + " * y"));
+  auto force = part.make_vector();
+  penalised_forces.nodal_forces(part.displacement(), part.velocity(), force);
+  out() << "J = 1 + 10 (x - x1)^2, x1 a reduced point: ";
+  check_range("|J - 1|", std::abs(penalised_forces.smallest_jacobian() - 1), 0, 1e-12);
 }

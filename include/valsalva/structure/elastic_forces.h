@@ -49,9 +49,10 @@ namespace valsalva::structure
 
     CellQuantities cell_quantities(const dealii::TrilinosWrappers::MPI::Vector &d) const;
 
-    /// The smallest det F at the quadrature points of the last assembly, over all ranks: how
-    /// close the part is to an inverted element (0 or less: inverted). A folding element's
-    /// forces grow without bound as it approaches 0, and they drive the fluid with them.
+    /// The smallest det F at the quadrature points of the last assembly (the Gauss points and
+    /// the volumetric penalty's reduced points), over all ranks: how close the part is to an
+    /// inverted element (0 or less: inverted). A folding element's forces grow without bound as
+    /// it approaches 0, and they drive the fluid with them.
     double smallest_jacobian() const { return smallest_jacobian_; }
 
     /**
