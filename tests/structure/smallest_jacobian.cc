@@ -1,5 +1,6 @@
 // ElasticForces::smallest_jacobian(), the column <part>_smallest_J of coupled runs: the smallest
-// det F at the part's Gauss points in the last force evaluation, over all ranks. On the unit
+// det F at the part's quadrature points (the Gauss points and the volumetric penalty's reduced
+// points) in the last force evaluation, over all ranks. On the unit
 // square (4 x 4 Q2 cells, QGauss(3), neo-Hookean), with displacements that Q2 reproduces
 // exactly, the expected values are the closed forms of det F at the Gauss points:
 //  - uniform stretch d = (0.2 x, -0.1 y): J = 1.2 * 0.9 = 1.08 everywhere;
