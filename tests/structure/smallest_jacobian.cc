@@ -39,19 +39,20 @@ int main(int argc, char **argv)
   const ElasticForces<2>       forces(part, materials, fibres, free);
 
   std::string error;
-  const auto  smallest_J = [&](const std::string &expressions) {
+  const auto  smallest_J_of = [&](const ElasticForces<2> &of, const std::string &expressions) {
     part.set_displacement(interpolated(part, expressions));
     auto force = part.make_vector();
     try
       {
-        forces.nodal_forces(part.displacement(), part.velocity(), force);
+        of.nodal_forces(part.displacement(), part.velocity(), force);
       }
     catch (const ExceptionBase &e)
       {
         error = e.what();
       }
-    return forces.smallest_jacobian();
+    return of.smallest_jacobian();
   };
+  const auto smallest_J = [&](const std::string &expressions) { return smallest_J_of(forces, expressions); };
   out() << "uniform stretch: ";
   check_range("|J - 1.08|", std::abs(smallest_J("0.2 * x; -0.1 * y") - 1.08), 0, 1e-12);
   const double x_last = 0.75 + 0.25 * (1 + std::sqrt(0.6)) / 2;
@@ -68,9 +69,7 @@ int main(int argc, char **argv)
   const double           x1 = 0.25 * (1 - 1 / std::sqrt(3.0)) / 2;
   std::ostringstream x_minus_x1;
   x_minus_x1 << std::setprecision(17) << "(x - " << x1 << ")";
-  part.set_displacement(interpolated(part, "0; 10 * " + x_minus_x1.str() + " * " + x_minus_x1.str() + " * y"));
-  auto force = part.make_vector();
-  penalised_forces.nodal_forces(part.displacement(), part.velocity(), force);
+  const double J = smallest_J_of(penalised_forces, "0; 10 * " + x_minus_x1.str() + " * " + x_minus_x1.str() + " * y");
   out() << "J = 1 + 10 (x - x1)^2, x1 a reduced point: ";
-  check_range("|J - 1|", std::abs(penalised_forces.smallest_jacobian() - 1), 0, 1e-12);
+  check_range("|J - 1|", std::abs(J - 1), 0, 1e-12);
 }
